@@ -1,0 +1,1 @@
+omni_core_module(geometry SOURCES pose2.cpp)

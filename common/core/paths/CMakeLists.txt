@@ -1,0 +1,1 @@
+omni_core_module(paths SOURCES path.cpp line_circle.cpp DEPS geometry)

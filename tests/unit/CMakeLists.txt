@@ -1,0 +1,5 @@
+foreach(dir geometry kinematics paths control filters dribbling planning)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/core/${dir}/CMakeLists.txt")
+    add_subdirectory(core/${dir})
+  endif()
+endforeach()
