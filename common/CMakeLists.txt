@@ -1,1 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(eval)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt")
+  add_subdirectory(dds)
+endif()

@@ -1,4 +1,7 @@
 add_subdirectory(unit)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt")
+  add_subdirectory(integration)
+endif()
 if(OMNI_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,27 @@
+# Shared by deploy/*.sh: the repo root, package set-up and the configured build.
+# Source it; it defines OMNI_ROOT, OMNI_BUILD and omni_build TARGET....
+
+OMNI_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+if [ "${OMNI_SANITIZE:-0}" = "1" ]; then
+  OMNI_BUILD=${OMNI_BUILD:-$OMNI_ROOT/build-asan}
+  OMNI_CMAKE_ARGS=(-DOMNI_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug)
+else
+  OMNI_BUILD=${OMNI_BUILD:-$OMNI_ROOT/build}
+  OMNI_CMAKE_ARGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+fi
+OMNI_JOBS=${OMNI_JOBS:-2}
+
+# Installs missing Debian packages (setup.sh is a no-op when everything is there).
+omni_setup() {
+  bash "$OMNI_ROOT/deploy/setup.sh"
+}
+
+# Configures (once) and builds the given targets, or everything.
+omni_build() {
+  if [ ! -f "$OMNI_BUILD/build.ninja" ]; then
+    cmake -S "$OMNI_ROOT" -B "$OMNI_BUILD" -G Ninja "${OMNI_CMAKE_ARGS[@]}" >/dev/null
+  fi
+  local targets=()
+  for t in "$@"; do targets+=(--target "$t"); done
+  cmake --build "$OMNI_BUILD" -j"$OMNI_JOBS" "${targets[@]}"
+}

@@ -1,0 +1,301 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  omniteam DDS profiles (Fast DDS 2.9 XML). Loaded by common/dds (omni::dds::Participant) from
+  $OMNI_DDS_PROFILES, an installed share/omniteam/dds/, or this file in the source tree.
+
+  Participant profiles, one per domain kind (common/dds/domains.hpp):
+    omni.robot  robot domain: shared memory for the data, UDPv4 on 127.0.0.1 for discovery
+                (unicast to the local participants, no multicast). Nothing leaves the host.
+    omni.field  field domain (simulation): the same, since the simulation runs on one host.
+    omni.team   team domain: Fast DDS's built-in transports (UDPv4 on every interface with
+                multicast discovery, plus shared memory between participants on one host): the WLAN.
+
+  Writer and reader profiles, one of each per topic, named after the topic. They must agree with
+  the topic table in common/dds/topics.cpp, which explains the choices; omni::dds refuses to create
+  an entity whose profile disagrees, and test_dds_roundtrip checks the whole file. Tuning that the
+  table does not cover (memory policies, resource limits) may be added here freely.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+    <profiles>
+        <transport_descriptors>
+            <!-- Every participant writes into its own segment; 16 MiB holds a dozen 0.9 MB
+                 images in flight, where the 512 KiB default would overwrite a frame while a
+                 reader still copies it. The pages are only touched as they are used. -->
+            <transport_descriptor>
+                <transport_id>omni.shm</transport_id>
+                <type>SHM</type>
+                <segment_size>16777216</segment_size>
+            </transport_descriptor>
+            <!-- Loopback only; the peers range covers the participants one host runs on a
+                 domain (six services, tools, tests). -->
+            <transport_descriptor>
+                <transport_id>omni.udp.loopback</transport_id>
+                <type>UDPv4</type>
+                <interfaceWhiteList>
+                    <address>127.0.0.1</address>
+                </interfaceWhiteList>
+                <maxInitialPeersRange>32</maxInitialPeersRange>
+            </transport_descriptor>
+        </transport_descriptors>
+
+        <participant profile_name="omni.robot">
+            <rtps>
+                <name>omniteam robot domain</name>
+                <useBuiltinTransports>false</useBuiltinTransports>
+                <userTransports>
+                    <transport_id>omni.shm</transport_id>
+                    <transport_id>omni.udp.loopback</transport_id>
+                </userTransports>
+                <builtin>
+                    <initialPeersList>
+                        <locator>
+                            <udpv4>
+                                <address>127.0.0.1</address>
+                            </udpv4>
+                        </locator>
+                    </initialPeersList>
+                </builtin>
+            </rtps>
+        </participant>
+
+        <participant profile_name="omni.field">
+            <rtps>
+                <name>omniteam field domain</name>
+                <useBuiltinTransports>false</useBuiltinTransports>
+                <userTransports>
+                    <transport_id>omni.shm</transport_id>
+                    <transport_id>omni.udp.loopback</transport_id>
+                </userTransports>
+                <builtin>
+                    <initialPeersList>
+                        <locator>
+                            <udpv4>
+                                <address>127.0.0.1</address>
+                            </udpv4>
+                        </locator>
+                    </initialPeersList>
+                </builtin>
+            </rtps>
+        </participant>
+
+        <participant profile_name="omni.team">
+            <rtps>
+                <name>omniteam team domain</name>
+            </rtps>
+        </participant>
+
+        <!-- camera/image: raw frames, ~0.9 MB at 50 Hz; robot domain only -->
+        <data_writer profile_name="camera/image">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="camera/image">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_reader>
+        <!-- vision/features: sensor stream -->
+        <data_writer profile_name="vision/features">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="vision/features">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_reader>
+        <!-- robot/odometry: sensor stream -->
+        <data_writer profile_name="robot/odometry">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="robot/odometry">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_reader>
+        <!-- robot/status: sensor stream -->
+        <data_writer profile_name="robot/status">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="robot/status">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_reader>
+        <!-- robot/drive: reliable, newest only, 100 ms deadline for the watchdog -->
+        <data_writer profile_name="robot/drive">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="robot/drive">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+            </qos>
+        </data_reader>
+        <!-- world/model: derived stream, superseded every cycle -->
+        <data_writer profile_name="world/model">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="world/model">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_reader>
+        <!-- team/intent: derived stream, superseded every cycle -->
+        <data_writer profile_name="team/intent">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="team/intent">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+            </qos>
+        </data_reader>
+        <!-- team/mates: newest per (team, robot); stale after 1 s -->
+        <data_writer profile_name="team/mates">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <lifespan><duration><sec>1</sec><nanosec>0</nanosec></duration></lifespan>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="team/mates">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>BEST_EFFORT</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <lifespan><duration><sec>1</sec><nanosec>0</nanosec></duration></lifespan>
+            </qos>
+        </data_reader>
+        <!-- referee/state: late joiners get the current game state -->
+        <data_writer profile_name="referee/state">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="referee/state">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            </qos>
+        </data_reader>
+        <!-- sim/tick: lockstep clock: no tick lost, late joiners get the current one -->
+        <data_writer profile_name="sim/tick">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="sim/tick">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            </qos>
+        </data_reader>
+        <!-- system/health: newest report per (team, robot, process), also for late monitors -->
+        <data_writer profile_name="system/health">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="system/health">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            </qos>
+        </data_reader>
+    </profiles>
+</dds>
