@@ -10,18 +10,20 @@ namespace omni::core {
 LinePath::LinePath(const Vec2& start, const Vec2& end) : start_(start) {
   const Vec2 d = end - start;
   length_ = d.norm();
-  if (!(length_ > 0.0) || !std::isfinite(length_)) {
+  if (!start.allFinite() || !end.allFinite() || !(length_ > 0.0) || !std::isfinite(length_)) {
     throw std::invalid_argument("LinePath: start and end must be distinct finite points");
   }
   dir_ = d / length_;
+  heading_ = std::atan2(dir_.y(), dir_.x());
 }
 
 PathPoint LinePath::at(double s) const {
   const double sc = normalize(s);
-  return {sc, start_ + sc * dir_, std::atan2(dir_.y(), dir_.x()), 0.0};
+  return {sc, start_ + sc * dir_, heading_, 0.0};
 }
 
-PathProjection LinePath::project(const Vec2& p, std::optional<double> /*hint*/) const {
+PathProjection LinePath::project(const Vec2& p, std::optional<double> hint) const {
+  if (!p.allFinite()) return Path::project(p, hint);  // the base handles non-finite input
   return projectionAt(p, (p - start_).dot(dir_));
 }
 
@@ -31,6 +33,9 @@ CirclePath::CirclePath(const Vec2& centre, double radius, bool counter_clockwise
       start_angle_(start_angle) {
   if (!(radius > 0.0) || !std::isfinite(radius)) {
     throw std::invalid_argument("CirclePath: radius must be positive and finite");
+  }
+  if (!centre.allFinite() || !std::isfinite(start_angle)) {
+    throw std::invalid_argument("CirclePath: centre and start_angle must be finite");
   }
 }
 
@@ -44,6 +49,7 @@ PathPoint CirclePath::at(double s) const {
 }
 
 PathProjection CirclePath::project(const Vec2& p, std::optional<double> hint) const {
+  if (!p.allFinite()) return Path::project(p, hint);  // the base handles non-finite input
   const Vec2 d = p - centre_;
   // At the centre every point of the circle is closest: keep the hint (continuity) or s = 0.
   if (d.norm() < 1e-12 * radius_) return projectionAt(p, hint.value_or(0.0));

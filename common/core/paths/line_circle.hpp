@@ -17,6 +17,7 @@ class LinePath final : public Path {
  private:
   Vec2 start_;
   Vec2 dir_;
+  double heading_;
   double length_;
 };
 

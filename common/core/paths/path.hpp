@@ -35,9 +35,12 @@ class Path {
   virtual PathPoint at(double s) const = 0;
 
   /// The closest path point to `p` (orthogonal projection). Without a hint the search is
-  /// global; with the previous projection's s as hint it prefers the nearby branch, so that the
-  /// projection stays continuous where a path crosses itself or where several points are
-  /// equally close (the centre of curvature). Never returns a non-finite value for a finite p.
+  /// global. With the previous projection's s as hint it follows the hinted branch: the closest
+  /// point within ±0.5 m of arc length around the hint wins, however close another branch is,
+  /// so the projection stays continuous where a path crosses itself or where several points are
+  /// equally close (the centre of curvature); only when that local minimum lies on the window's
+  /// edge (the hint is stale) does the global closest point take over. Pass no hint after a
+  /// reset or a new path. Never returns a non-finite value for a finite p.
   virtual PathProjection project(const Vec2& p, std::optional<double> hint = std::nullopt) const;
 
   /// s mapped into the path's parameter range (wrapped or clamped).
@@ -46,6 +49,12 @@ class Path {
  protected:
   /// Signed distance and projection record for a known closest arc length.
   PathProjection projectionAt(const Vec2& p, double s) const;
+
+  /// Arc length in [lo, hi] (lo may be < 0 and hi > length() on a closed path) of the point
+  /// closest to `p`, not yet normalized. project() builds its hint policy on this search; the
+  /// default samples every 2 cm and refines the best local minima by golden-section search, a
+  /// path with an exact closest-point formula overrides it.
+  virtual double closestArcLength(const Vec2& p, double lo, double hi) const;
 };
 
 }  // namespace omni::core
