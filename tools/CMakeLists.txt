@@ -1,1 +1,4 @@
 # Command-line tools built into build/bin.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_subdirectory(sim_demo)
