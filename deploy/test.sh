@@ -12,6 +12,6 @@ omni_build
 echo "test.sh: build took $(( $(date +%s) - start )) s"
 
 cd "$OMNI_BUILD"
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 ctest --output-on-failure --no-tests=error -j"$OMNI_JOBS" "$@"

@@ -6,23 +6,37 @@
   Participant profiles, one per domain kind (common/dds/domains.hpp):
     omni.robot  robot domain: shared memory for the data, UDPv4 on 127.0.0.1 for discovery
                 (unicast to the local participants, no multicast). Nothing leaves the host.
-    omni.field  field domain (simulation): the same, since the simulation runs on one host.
+    omni.robot.images
+                the same with a large shared-memory segment, for the writers of camera/image.
+    omni.field  field domain (simulation): as omni.robot, since the simulation runs on one host.
     omni.team   team domain: Fast DDS's built-in transports (UDPv4 on every interface with
                 multicast discovery, plus shared memory between participants on one host): the WLAN.
 
   Writer and reader profiles, one of each per topic, named after the topic. They must agree with
   the topic table in common/dds/topics.cpp, which explains the choices; omni::dds refuses to create
-  an entity whose profile disagrees, and test_dds_roundtrip checks the whole file. Tuning that the
+  an entity whose profile disagrees, and test_dds_config checks the whole file. Tuning that the
   table does not cover (memory policies, resource limits) may be added here freely.
+
+  Every profile turns data sharing off. Fast DDS 2.9 enables it by itself for plain bounded types
+  (sim/tick, robot/drive, referee/state, ...), and its data-sharing listener was seen spinning
+  forever at 100 % CPU in this stack's tests, so that deleting the reader never returned.
+  Shared memory still carries the data (the SHM transport), with one copy more.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
     <profiles>
         <transport_descriptors>
-            <!-- Every participant writes into its own segment; 16 MiB holds a dozen 0.9 MB
-                 images in flight, where the 512 KiB default would overwrite a frame while a
-                 reader still copies it. The pages are only touched as they are used. -->
+            <!-- A participant writes into its own shared-memory segment, and Fast DDS commits
+                 all of it in /dev/shm. The small messages of a robot need no more than the
+                 512 KiB default; writers of camera/image get 16 MiB, room for a dozen 0.9 MB
+                 frames in flight (measured: 0.9 MB at 50 Hz to two readers, 250 of 250 frames
+                 arrive through 16 MiB, about 190 of 250 through 512 KiB). -->
             <transport_descriptor>
                 <transport_id>omni.shm</transport_id>
+                <type>SHM</type>
+                <segment_size>524288</segment_size>
+            </transport_descriptor>
+            <transport_descriptor>
+                <transport_id>omni.shm.images</transport_id>
                 <type>SHM</type>
                 <segment_size>16777216</segment_size>
             </transport_descriptor>
@@ -47,6 +61,44 @@
                     <transport_id>omni.udp.loopback</transport_id>
                 </userTransports>
                 <builtin>
+                    <!-- An explicit unicast list keeps Fast DDS from opening its default
+                         multicast discovery sockets; the port is the standard one. -->
+                    <metatrafficUnicastLocatorList>
+                        <locator>
+                            <udpv4>
+                                <address>127.0.0.1</address>
+                            </udpv4>
+                        </locator>
+                    </metatrafficUnicastLocatorList>
+                    <initialPeersList>
+                        <locator>
+                            <udpv4>
+                                <address>127.0.0.1</address>
+                            </udpv4>
+                        </locator>
+                    </initialPeersList>
+                </builtin>
+            </rtps>
+        </participant>
+
+        <participant profile_name="omni.robot.images">
+            <rtps>
+                <name>omniteam robot domain, image writer</name>
+                <useBuiltinTransports>false</useBuiltinTransports>
+                <userTransports>
+                    <transport_id>omni.shm.images</transport_id>
+                    <transport_id>omni.udp.loopback</transport_id>
+                </userTransports>
+                <builtin>
+                    <!-- An explicit unicast list keeps Fast DDS from opening its default
+                         multicast discovery sockets; the port is the standard one. -->
+                    <metatrafficUnicastLocatorList>
+                        <locator>
+                            <udpv4>
+                                <address>127.0.0.1</address>
+                            </udpv4>
+                        </locator>
+                    </metatrafficUnicastLocatorList>
                     <initialPeersList>
                         <locator>
                             <udpv4>
@@ -67,6 +119,15 @@
                     <transport_id>omni.udp.loopback</transport_id>
                 </userTransports>
                 <builtin>
+                    <!-- An explicit unicast list keeps Fast DDS from opening its default
+                         multicast discovery sockets; the port is the standard one. -->
+                    <metatrafficUnicastLocatorList>
+                        <locator>
+                            <udpv4>
+                                <address>127.0.0.1</address>
+                            </udpv4>
+                        </locator>
+                    </metatrafficUnicastLocatorList>
                     <initialPeersList>
                         <locator>
                             <udpv4>
@@ -92,6 +153,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="camera/image">
@@ -101,6 +163,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- vision/features: sensor stream -->
@@ -111,6 +174,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="vision/features">
@@ -120,6 +184,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- robot/odometry: sensor stream -->
@@ -130,6 +195,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="robot/odometry">
@@ -139,6 +205,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- robot/status: sensor stream -->
@@ -149,6 +216,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="robot/status">
@@ -158,6 +226,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- robot/drive: reliable, newest only, 100 ms deadline for the watchdog -->
@@ -169,6 +238,7 @@
                 <reliability><kind>RELIABLE</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
                 <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="robot/drive">
@@ -179,6 +249,7 @@
                 <reliability><kind>RELIABLE</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
                 <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- world/model: derived stream, superseded every cycle -->
@@ -189,6 +260,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="world/model">
@@ -198,6 +270,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- team/intent: derived stream, superseded every cycle -->
@@ -208,6 +281,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="team/intent">
@@ -217,6 +291,7 @@
             <qos>
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- team/mates: newest per (team, robot); stale after 1 s -->
@@ -228,6 +303,7 @@
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
                 <lifespan><duration><sec>1</sec><nanosec>0</nanosec></duration></lifespan>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="team/mates">
@@ -238,6 +314,7 @@
                 <reliability><kind>BEST_EFFORT</kind></reliability>
                 <durability><kind>VOLATILE</kind></durability>
                 <lifespan><duration><sec>1</sec><nanosec>0</nanosec></duration></lifespan>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- referee/state: late joiners get the current game state -->
@@ -248,6 +325,7 @@
             <qos>
                 <reliability><kind>RELIABLE</kind></reliability>
                 <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="referee/state">
@@ -257,6 +335,7 @@
             <qos>
                 <reliability><kind>RELIABLE</kind></reliability>
                 <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- sim/tick: lockstep clock: no tick lost, late joiners get the current one -->
@@ -267,6 +346,7 @@
             <qos>
                 <reliability><kind>RELIABLE</kind></reliability>
                 <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="sim/tick">
@@ -276,6 +356,7 @@
             <qos>
                 <reliability><kind>RELIABLE</kind></reliability>
                 <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
         <!-- system/health: newest report per (team, robot, process), also for late monitors -->
@@ -286,6 +367,7 @@
             <qos>
                 <reliability><kind>RELIABLE</kind></reliability>
                 <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_writer>
         <data_reader profile_name="system/health">
@@ -295,6 +377,7 @@
             <qos>
                 <reliability><kind>RELIABLE</kind></reliability>
                 <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
     </profiles>
