@@ -25,6 +25,7 @@ set(OMNI_IDL_FILES
   referee
   sim_tick
   health
+  sim
 )
 
 set(omni_gen_root "${CMAKE_CURRENT_BINARY_DIR}/generated")

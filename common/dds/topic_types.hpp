@@ -19,6 +19,7 @@
 #include "msg/refereePubSubTypes.h"
 #include "msg/robot_statusPubSubTypes.h"
 #include "msg/sim_tickPubSubTypes.h"
+#include "msg/simPubSubTypes.h"
 #include "msg/team_matePubSubTypes.h"
 #include "msg/vision_featuresPubSubTypes.h"
 #include "msg/world_modelPubSubTypes.h"
@@ -48,6 +49,10 @@ OMNI_DDS_TOPIC_TYPES(TeamMates, TeamMateState);
 OMNI_DDS_TOPIC_TYPES(RefereeState, RefereeState);
 OMNI_DDS_TOPIC_TYPES(SimTick, SimTick);
 OMNI_DDS_TOPIC_TYPES(Health, Health);
+OMNI_DDS_TOPIC_TYPES(CameraSimFeatures, VisionFeatures);
+OMNI_DDS_TOPIC_TYPES(SimSensing, SimSensing);
+OMNI_DDS_TOPIC_TYPES(SimBoards, SimBoard);
+OMNI_DDS_TOPIC_TYPES(SimTruth, SimTruth);
 
 #undef OMNI_DDS_TOPIC_TYPES
 
@@ -71,6 +76,10 @@ decltype(auto) visitTopic(TopicId id, F&& f) {
     OMNI_DDS_VISIT(RefereeState);
     OMNI_DDS_VISIT(SimTick);
     OMNI_DDS_VISIT(Health);
+    OMNI_DDS_VISIT(CameraSimFeatures);
+    OMNI_DDS_VISIT(SimSensing);
+    OMNI_DDS_VISIT(SimBoards);
+    OMNI_DDS_VISIT(SimTruth);
 #undef OMNI_DDS_VISIT
   }
   throw std::invalid_argument("unknown TopicId");

@@ -24,6 +24,13 @@
 //   mate data disappears by itself when a robot goes silent.
 // - sim/tick: reliable, transient local, keep last 1: lockstep must not lose a tick, and a process
 //   that (re)joins the simulation learns the current tick at once.
+// - camera/sim_features (robot domain), sim/sensing (field domain, one instance per robot): the
+//   simulated camera. Reliable keep last 1: in lockstep a lost frame stalls a tick until the
+//   timeout, and the newest frame is the only one worth having.
+// - sim/boards: reliable, transient local, keep last 1 per robot: a robot server started at any
+//   time finds its emulated board's pty.
+// - sim/truth: reliable, keep last 100: experiment tools compute metrics from every tick; the
+//   depth lets a briefly slow tool catch up without the simulator ever waiting for it.
 // - system/health: reliable, transient local, keep last 1 per (team, robot, process) key. Reports
 //   are rare (about 1 Hz) and each one matters to a monitor (e.g. the last error before a crash),
 //   so reliability costs nothing here; keep last 1 means a slow monitor never blocks a service;
@@ -53,8 +60,12 @@ enum class TopicId : std::uint8_t {
   RefereeState,
   SimTick,
   Health,
+  CameraSimFeatures,
+  SimSensing,
+  SimBoards,
+  SimTruth,
 };
-inline constexpr std::size_t kTopicCount = 11;
+inline constexpr std::size_t kTopicCount = 15;
 
 enum class Reliability : std::uint8_t { BestEffort, Reliable };
 enum class Durability : std::uint8_t { Volatile, TransientLocal };

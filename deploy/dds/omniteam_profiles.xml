@@ -380,5 +380,89 @@
                 <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
+        <!-- camera/sim_features: the simulated camera inside a robot: no frame lost in lockstep -->
+        <data_writer profile_name="camera/sim_features">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="camera/sim_features">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_reader>
+        <!-- sim/sensing: every robot's simulated camera, one instance per robot -->
+        <data_writer profile_name="sim/sensing">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="sim/sensing">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_reader>
+        <!-- sim/boards: the emulated boards' ptys, also for robot servers started late -->
+        <data_writer profile_name="sim/boards">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="sim/boards">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_reader>
+        <!-- sim/truth: ground truth of every tick for the experiment tools -->
+        <data_writer profile_name="sim/truth">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="sim/truth">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_reader>
     </profiles>
 </dds>

@@ -43,3 +43,6 @@ omni_test(test_dds_config
   TIMEOUT 60)
 target_compile_definitions(test_dds_config PRIVATE
   OMNI_DDS_PROFILES_SOURCE="${OMNI_DDS_PROFILES_SOURCE}")
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tmc200/CMakeLists.txt" AND TARGET omni-tmc200)
+  add_subdirectory(tmc200)
+endif()

@@ -193,4 +193,52 @@ void fill(msg::Health& m, SampleRng& rng) {
   m.last_error("serial timeout " + std::to_string(rng.integer(1, 99)));
 }
 
+void fill(msg::SimSensing& m, SampleRng& rng) {
+  m.team(teamSlot(rng));
+  m.robot(robotNumber(rng));
+  m.tick(static_cast<std::uint64_t>(rng.integer(1, std::int64_t{1} << 32)));
+  fill(m.features(), rng);
+}
+
+void fill(msg::SimBoard& m, SampleRng& rng) {
+  m.team(teamSlot(rng));
+  m.robot(robotNumber(rng));
+  m.port("/dev/pts/" + std::to_string(rng.integer(1, 999)));
+  m.goalkeeper(true);
+  m.start_pose(pose(rng));
+}
+
+void fill(msg::SimTruth& m, SampleRng& rng) {
+  m.tick(static_cast<std::uint64_t>(rng.integer(1, std::int64_t{1} << 32)));
+  m.sim_time_ns(static_cast<std::int64_t>(m.tick()) * 20'000'000);
+  for (int i = 0; i < 10; ++i) {
+    msg::RobotTruth r;
+    r.team(teamSlot(rng));
+    r.robot(robotNumber(rng));
+    r.pose(pose(rng));
+    msg::Twist2D v;
+    v.vx(rng.real(-2.0, 2.0));
+    v.vy(rng.real(-2.0, 2.0));
+    v.omega(rng.real(-5.0, 5.0));
+    r.velocity(v);
+    for (std::size_t w = 0; w < 3; ++w) {
+      r.wheel_commanded()[w] = rng.real(-1.9, 1.9);
+      r.wheel_actual()[w] = rng.real(-1.9, 1.9);
+    }
+    r.holds_ball(i == 3);
+    m.robots().push_back(r);
+  }
+  m.ball_position(vec2(rng, 9.0));
+  m.ball_velocity(vec2(rng, 10.0));
+  msg::SimEvent e;
+  e.kind(msg::SIM_EVENT_GOAL);
+  e.time_ns(stamp(rng));
+  e.position(vec2(rng, 9.0));
+  e.team(teamSlot(rng));
+  e.robot(robotNumber(rng));
+  e.goal_side(1);
+  m.events().push_back(e);
+  m.lockstep_timeouts(static_cast<std::uint64_t>(rng.integer(1, 99)));
+}
+
 }  // namespace omni::test

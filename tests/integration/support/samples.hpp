@@ -14,6 +14,7 @@
 #include "msg/odometry.h"
 #include "msg/referee.h"
 #include "msg/robot_status.h"
+#include "msg/sim.h"
 #include "msg/sim_tick.h"
 #include "msg/team_mate.h"
 #include "msg/vision_features.h"
@@ -49,6 +50,9 @@ void fill(msg::TeamMateState& m, SampleRng& rng);
 void fill(msg::RefereeState& m, SampleRng& rng);
 void fill(msg::SimTick& m, SampleRng& rng);
 void fill(msg::Health& m, SampleRng& rng);
+void fill(msg::SimSensing& m, SampleRng& rng);
+void fill(msg::SimBoard& m, SampleRng& rng);
+void fill(msg::SimTruth& m, SampleRng& rng);
 
 /// A sample of T whose every field is set from `seed`.
 template <class T>
