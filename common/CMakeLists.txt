@@ -1,6 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(eval)
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt")
-  add_subdirectory(dds)
-endif()
+add_subdirectory(dds)
 add_subdirectory(frame)
+add_subdirectory(service)
