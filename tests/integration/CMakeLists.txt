@@ -6,11 +6,10 @@ set(OMNI_DDS_PROFILES_SOURCE "${PROJECT_SOURCE_DIR}/deploy/dds/omniteam_profiles
 # Shared by the integration tests: domain slots, child processes, sample messages.
 add_library(omni_integration_support STATIC
   support/domain_slot.cpp
-  support/child_process.cpp
   support/samples.cpp
 )
 target_include_directories(omni_integration_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(omni_integration_support PUBLIC omni_dds omni_msgs)
+target_link_libraries(omni_integration_support PUBLIC omni_dds omni_msgs omni_process)
 omni_warnings(omni_integration_support)
 
 # Under sanitizers, Fast DDS 2.9 itself trips one ASan check (see the file); every DDS test
