@@ -79,6 +79,13 @@ std::vector<std::string> StackLauncher::exited() {
   return out;
 }
 
+bool StackLauncher::signal(const std::string& name, int sig) {
+  for (Proc& p : procs_) {
+    if (p.name == name) return ::kill(p.child->pid(), sig) == 0;
+  }
+  return false;
+}
+
 std::filesystem::path executableDir() {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);

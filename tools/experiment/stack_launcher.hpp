@@ -38,6 +38,9 @@ class StackLauncher {
   ~StackLauncher();
   /// Names of processes that have exited already (a crash shows here).
   std::vector<std::string> exited();
+  /// Sends `signal` to the process named like exited() reports it (e.g. "tactics_t0r1");
+  /// false if there is none.
+  bool signal(const std::string& name, int signal);
 
  private:
   struct Proc {
