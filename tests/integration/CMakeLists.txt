@@ -45,3 +45,6 @@ target_compile_definitions(test_dds_config PRIVATE
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tmc200/CMakeLists.txt" AND TARGET omni-tmc200)
   add_subdirectory(tmc200)
 endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/topic/CMakeLists.txt" AND TARGET omni-topic)
+  add_subdirectory(topic)
+endif()
