@@ -3,3 +3,13 @@
 omni_bench(bench_core_motion SOURCES bench_core_motion.cpp LIBS omni_core_control omni_core_kinematics)
 omni_bench(bench_core_filters SOURCES bench_core_filters.cpp LIBS omni_core_filters)
 omni_bench(bench_core_planning SOURCES bench_core_planning.cpp LIBS omni_core_planning)
+
+# Cross-process DDS latency (needs the integration tests' echo peer).
+if(TARGET omni_dds_peer)
+  add_executable(bench_dds_latency bench_dds_latency.cpp)
+  target_link_libraries(bench_dds_latency PRIVATE omni_dds omni_msgs omni_eval omni_process)
+  target_compile_definitions(bench_dds_latency PRIVATE OMNI_DDS_PEER="$<TARGET_FILE:omni_dds_peer>")
+  set_target_properties(bench_dds_latency PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
+  add_dependencies(bench_dds_latency omni_dds_peer)
+  omni_warnings(bench_dds_latency)
+endif()
