@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# The main job. For now: the closed-loop demo of common/core (one robot following the eight
-# path at 1 m/s with the kinematic model, actuator dynamics and wheel saturation); it prints one
-# JSON line of metrics. Extra arguments go to omni-sim-demo (see `build/bin/omni-sim-demo --help`).
+# The main job. Today: field_sim and one robot stack (all seven processes, the motor board
+# emulated on a pty) follow the eight path of thesis ch. 4.4 in lockstep for 60 s of simulated
+# time; prints one JSON line of metrics computed from the simulator's ground truth.
+# Extra arguments go to `omni-experiment path-following` (see its --help), e.g. --controller vv.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 omni_setup >&2
-omni_build omni-sim-demo >&2
-exec "$OMNI_BUILD/bin/omni-sim-demo" "$@"
+omni_build omni-experiment field_sim robot_server image_server image_processor \
+  environment_model tactics comm_server >&2
+exec "$OMNI_BUILD/bin/omni-experiment" path-following --seconds 60 --json \
+  --log-dir "$OMNI_BUILD/run-logs" "$@"

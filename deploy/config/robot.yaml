@@ -31,28 +31,61 @@ time:
 tactics:
   controller: op           # path following: op = orthogonal projection (ch. 4.2.2)
                            #                 vv = virtual vehicle (ch. 4.2.3)
-  method: nonlinear        # nonlinear (ch. 4) | nmpc (ch. 5)
-  desired_speed: 1.0       # v_d [m/s], 0 .. 2.2 (ch. 4.4 drives the eight path at 1 m/s)
-  path_gain: 2.5           # k [1/m] of the orthogonal projection (4.11)
-  rotation_gains: [4.15, 3.0]   # rotation PD k1 [1/s], k2 [s] (4.25)
-  dribbling: true          # whether the robot may dribble the ball (ch. 7)
-  nmpc:
-    horizon_steps: 3       # T_p = T_c = horizon_steps * step (ch. 5.6: 3 tau)
-    step: 0.2              # tau [s]
+  path_gain: 2.5           # k [1/m] of (4.11) (op), k1 of (4.22) (vv)
+  # More keys, shown with their defaults (services/tactics/tactics_config.hpp):
+  #   rotation_gains: [4.15, 0.2]   rotation PD k1 [1/s], k2 [s] (4.25); k2 > 0.0515 (ch. 4.3).
+  #                             The thesis' k2 = 3 needs a rate without the chain's one-cycle
+  #                             odometry delay; here it makes omega chatter (tactics.hpp)
+  #   path: eight               eight | eight-dribbling | sinusoid | circle | line
+  #   path_file: FILE           CSV of x,y waypoints [m], followed instead of path
+  #   path_closed: false        the path_file's waypoints form a loop
+  #   speed: 1.0                v_d [m/s], 0 .. 2.2 (ch. 4.4 drives the eight path at 1 m/s)
+  #   orientation: constant     constant: theta_d = orientation_angle
+  #                             dynamic: theta_d led by the path curvature (4.29)
+  #   orientation_angle: 0.0    [rad]
+  #   base: field_player        field_player (L_w 0.195 m) | goalkeeper (L_w 0.21 m)
 
 # --- robot_server: the TMC200 motor board (serial protocol, odometry, kicker, watchdog) ----
 
 robot_server:
-  device: /dev/ttyUSB0     # serial port of the board (a pseudo-terminal in simulation)
+  device: /dev/ttyUSB0     # serial port of the board; --port PATH overrides it, and with --sim
+                           # the emulated board's pseudo-terminal comes from field_sim (sim/boards)
   baud: 57600              # 50 motor commands per second fit at 57,600 baud
-  wheel_distance: 0.195    # L_w [m]: 0.195 field player, 0.21 goalkeeper
-  max_wheel_speed: 1.9     # wheel speed limit [m/s]
-  watchdog_timeout: 0.1    # [s] the motors stop when no drive command came for this long
+  wheel_distance: 0.195    # L_w [m] of the real base: 0.195 field player, 0.21 goalkeeper
+                           # (--sim: the base comes from sim/boards)
+  max_wheel_speed: 1.9     # wheel speed limit [m/s] of the saturation allocation, at most 1.9
+  # robot_server also reads these keys; the values shown are its defaults:
+  #   priority: translation    # translation | rotation: the motion kept when the wheels
+  #                            # saturate (ch. 3.5.2)
+  #   command_timeout_ms: 100  # no valid drive command for this long: the wheels get 0
+  #   answer_wait_ms: 50       # lockstep: wall-clock bound on the wait for the board's answer
+  #   sim_board_timeout_s: 10  # --sim: how long to wait for the board on sim/boards
+
+# --- comm_server: the bridge between the robot and its team (team domain) -----------------
+
+comm_server:
+  rate_hz: 10              # own team/mates samples per second of message time, at most 10
+  intent_timeout_ms: 1000  # an older team/intent is sent as ROLE_NONE / INTENTION_IDLE
 
 # --- environment_model: self-localization, ball and obstacle tracking (ch. 6) --------------
 
 environment_model:
   ball_filter: hinf        # hinf = H-infinity filter (ch. 6.3) | kalman (ch. 6.2)
-  measurement_noise: [0.05, 0.05]   # standard deviation of a ball position, x and y [m]
-  ball_timeout: 0.5        # [s] a ball not seen for this long is reported lost
-  max_obstacles: 10        # obstacles tracked at once
+  measurement_noise: [0.05, 0.05]   # Kalman filter: standard deviation of a ball position, x and y [m]
+  ball_timeout: 1.0        # [s] a ball not seen for this long is reported lost
+  max_obstacles: 10        # obstacles reported at once
+  # More keys, shown with their defaults (services/environment_model/environment_model_config.hpp):
+  #   start_pose: [0, 0, 0]              [x m, y m, theta rad] where odometry starts
+  #   odometry_noise: [0.001, 0.001, 0.001]   pose covariance growth per metre / radian
+  #   ball_gate: 1.0                     [m] candidates this far from an established track are ignored
+
+# --- image_server: the camera boundary ----------------------------------------------------
+
+image_server:
+  source: sim              # sim: the simulator's camera (sim/sensing + sim/tick on the field
+                           # domain), the only source so far
+
+# --- image_processor: vision features from the camera ---------------------------------------
+
+image_processor:
+  min_confidence: 0.0      # candidates below this confidence are not passed on (0 keeps all)
