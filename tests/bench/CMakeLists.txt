@@ -13,3 +13,11 @@ if(TARGET omni_dds_peer)
   add_dependencies(bench_dds_latency omni_dds_peer)
   omni_warnings(bench_dds_latency)
 endif()
+
+# Lockstep speed of whole simulations (field_sim + robot stacks as processes).
+if(TARGET omni_experiment_logic AND TARGET field_sim)
+  add_executable(bench_lockstep_speed bench_lockstep_speed.cpp)
+  target_link_libraries(bench_lockstep_speed PRIVATE omni_experiment_logic omni_dds omni_msgs omni_eval)
+  set_target_properties(bench_lockstep_speed PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
+  omni_warnings(bench_lockstep_speed)
+endif()

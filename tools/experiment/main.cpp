@@ -45,6 +45,7 @@ struct PathFollowingArgs {
   bool json = false, progress = false;
   std::string log_dir = "build/experiment-logs";
   std::string plant = "dynamic";
+  std::vector<std::string> robot_sets, field_sets;
 };
 
 int runPathFollowing(const PathFollowingArgs& a) {
@@ -62,10 +63,12 @@ int runPathFollowing(const PathFollowingArgs& a) {
                      "tactics.controller=" + a.controller, "tactics.orientation=" + a.orientation,
                      "tactics.speed=" + std::to_string(a.speed)};
   if (a.path.ends_with(".csv")) robot.overrides.push_back("tactics.path_file=" + a.path);
+  robot.overrides.insert(robot.overrides.end(), a.robot_sets.begin(), a.robot_sets.end());
   launch.robots = {robot};
   // The lab of the thesis; the ball waits in a corner, away from the path.
   launch.field_overrides = {"field_sim.field=lab", "field_sim.seed=" + std::to_string(a.seed),
                             "field_sim.plant=" + a.plant, "field_sim.ball=[2.2,1.9]"};
+  launch.field_overrides.insert(launch.field_overrides.end(), a.field_sets.begin(), a.field_sets.end());
 
   dds::ShutdownSignal shutdown;
   dds::Participant field(dds::fieldDomain(offset));
@@ -167,6 +170,8 @@ int main(int argc, char** argv) {
   sub->add_option("--offset", pf.offset, "DDS domain offset (default: OMNI_DOMAIN_OFFSET or 0)");
   sub->add_option("--trace", pf.trace, "also write the per-tick ground truth to this CSV");
   sub->add_option("--log-dir", pf.log_dir, "the processes' stderr logs")->capture_default_str();
+  sub->add_option("--set", pf.robot_sets, "KEY=VALUE for every robot process (repeatable)");
+  sub->add_option("--field-set", pf.field_sets, "KEY=VALUE for field_sim (repeatable)");
   sub->add_flag("--json", pf.json, "print the result as one JSON line (the only output format)");
   sub->add_flag("--progress", pf.progress, "show simulated time on stderr while running");
   CLI11_PARSE(app, argc, argv);
