@@ -57,6 +57,13 @@ int run(frame::ServiceContext& ctx) {
   RefereeWriter referee_to_robot(robot, dds::TopicId::RefereeState);
   service::HealthPublisher health(robot, ctx);
 
+  // The clock follows the own robot's stamps forward (world/model, team/intent come from two
+  // threads and may interleave by a tick; that is no time regression). Team mates' and the
+  // referee's stamps are relayed, not taken as this process's time.
+  const auto observeForward = [&ctx](std::int64_t stamp) {
+    if (stamp >= ctx.clock->now()) ctx.clock->observe(stamp);
+  };
+
   // Readers last: they are destroyed first, so no callback outlives what it uses. The logic
   // runs under the mutex, the writes after it: a write delivers to this process's own readers
   // synchronously (the team/mates echo comes back through the mates callback on this thread).
@@ -64,7 +71,7 @@ int run(frame::ServiceContext& ctx) {
     for (const msg::TeamIntent& m : r.takeAll()) {
       std::lock_guard lock(mutex);
       const auto out = server.onTeamIntent(m);
-      if (out.message) ctx.clock->observe(m.stamp_ns());
+      if (out.message) observeForward(m.stamp_ns());
       note(out);
     }
   });
@@ -74,7 +81,7 @@ int run(frame::ServiceContext& ctx) {
       {
         std::lock_guard lock(mutex);
         out = server.onWorldModel(m);
-        if (!out.rejected) ctx.clock->observe(m.stamp_ns());
+        if (!out.rejected) observeForward(m.stamp_ns());
         note(out);
       }
       if (!out.message) continue;
@@ -90,14 +97,11 @@ int run(frame::ServiceContext& ctx) {
       {
         std::lock_guard lock(mutex);
         out = server.onTeamMate(m);
-        if (out.message) ctx.clock->observe(m.stamp_ns());
         note(out);
       }
       if (out.message) mates_to_robot.write(*out.message);
     }
   });
-  // The referee's stamps are the time a command arrived at the bridge; relayed untouched and
-  // not taken as a time source.
   RefereeReader referee(team, dds::TopicId::RefereeState, [&](RefereeReader& r) {
     for (const msg::RefereeState& m : r.takeAll()) {
       comm_server::Relay<msg::RefereeState> out;

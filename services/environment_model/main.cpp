@@ -21,6 +21,7 @@
 #include "msg/vision_featuresPubSubTypes.h"
 #include "msg/world_modelPubSubTypes.h"
 #include "service/health_publisher.hpp"
+#include "service/service_loop.hpp"
 
 namespace omni {
 namespace {
@@ -61,14 +62,7 @@ int run(frame::ServiceContext& ctx) {
     }
   });
 
-  while (!shutdown.waitFor(std::chrono::milliseconds(100))) {
-    const std::lock_guard lock(mutex);
-    rejected.flush(ctx.clock->now());
-    health.maybePublish(ctx.clock->now());
-  }
-  const std::lock_guard lock(mutex);
-  health.publish(ctx.clock->now());
-  return 0;
+  return service::runUntilShutdown(shutdown, mutex, ctx, health, rejected);
 }
 
 }  // namespace

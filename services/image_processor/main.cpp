@@ -15,6 +15,7 @@
 #include "image_processor/image_processor_config.hpp"
 #include "msg/vision_featuresPubSubTypes.h"
 #include "service/health_publisher.hpp"
+#include "service/service_loop.hpp"
 
 namespace omni {
 namespace {
@@ -45,14 +46,7 @@ int run(frame::ServiceContext& ctx) {
     }
   });
 
-  while (!shutdown.waitFor(std::chrono::milliseconds(100))) {
-    const std::lock_guard lock(mutex);
-    rejected.flush(ctx.clock->now());
-    health.maybePublish(ctx.clock->now());
-  }
-  const std::lock_guard lock(mutex);
-  health.publish(ctx.clock->now());
-  return 0;
+  return service::runUntilShutdown(shutdown, mutex, ctx, health, rejected);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include <variant>
 #include <vector>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "dds/domains.hpp"
@@ -89,11 +90,11 @@ std::optional<robot_server::SimBoardChoice> waitForSimBoard(frame::ServiceContex
       }
     }
     if (Steady::now() >= until) {
-      throw std::runtime_error(
-          "no sim/boards entry for team " + std::to_string(ctx.frame.team_slot) + " robot " +
-          std::to_string(ctx.frame.robot) + " on " + dds::describe(field_domain) + " within " +
-          std::to_string(std::chrono::duration<double>(timeout).count()) +
-          " s (is field_sim running with this robot, on the same OMNI_DOMAIN_OFFSET?)");
+      throw std::runtime_error(fmt::format(
+          "no sim/boards entry for team {} robot {} on {} within {:g} s (is field_sim running "
+          "with this robot, on the same OMNI_DOMAIN_OFFSET?)",
+          ctx.frame.team_slot, ctx.frame.robot, dds::describe(field_domain),
+          std::chrono::duration<double>(timeout).count()));
     }
   }
   return std::nullopt;
@@ -164,7 +165,9 @@ int run(frame::ServiceContext& ctx, const Options& options) {
         const auto out = std::holds_alternative<msg::SimTick>(e)
                              ? server.onTick(std::get<msg::SimTick>(e))
                              : server.onDriveCommand(std::get<msg::DriveCommand>(e), ctx.clock->now());
-        if (out.accepted) ctx.clock->observe(time_of(e));
+        // The clock follows the accepted messages forward; a valid command that arrives late
+        // (older than the newest tick) is no time regression.
+        if (out.accepted && time_of(e) >= ctx.clock->now()) ctx.clock->observe(time_of(e));
         publish(out);
       }
       rejected_log.flush(ctx.clock->now());

@@ -19,8 +19,9 @@
 //
 // Outputs: robot/odometry whenever the board reports new wheel feedback (stamped with the
 // feedback's measurement time, i.e. the stamp of the command whose SV it answered); robot/status
-// once per status period of the service's time; a new board problem → a health error (the
-// driver re-initialises the board by itself).
+// once per status period of the service's time (battery and winding temperatures 0 until the
+// board reported them; board_temperature 0: the TMC200 reports none); a new board problem → a
+// health error (the driver re-initialises the board by itself).
 
 #include <cstdint>
 #include <optional>

@@ -17,6 +17,7 @@
 #include "msg/team_matePubSubTypes.h"
 #include "msg/world_modelPubSubTypes.h"
 #include "service/health_publisher.hpp"
+#include "service/service_loop.hpp"
 #include "tactics/tactics.hpp"
 #include "tactics/tactics_config.hpp"
 
@@ -51,14 +52,7 @@ int run(frame::ServiceContext& ctx) {
     }
   });
 
-  while (!shutdown.waitFor(std::chrono::milliseconds(100))) {
-    const std::lock_guard lock(mutex);
-    rejected.flush(ctx.clock->now());
-    health.maybePublish(ctx.clock->now());
-  }
-  const std::lock_guard lock(mutex);
-  health.publish(ctx.clock->now());
-  return 0;
+  return service::runUntilShutdown(shutdown, mutex, ctx, health, rejected);
 }
 
 }  // namespace
