@@ -144,6 +144,10 @@ int run(frame::ServiceContext& ctx, const Options& options) {
   };
 
   if (lockstep) {
+    // The environment model dead-reckons from the odometry increments, so an increment lost
+    // before its reader matched would offset the robot's pose for good: in simulation the
+    // robot does not move before the odometry has a reader (or the wait gives up).
+    if (!odometry.waitForMatch(5s)) ctx.log->warn("robot/odometry has no reader after 5 s; driving anyway");
     while (!shutdown.requested()) {
       if (!wakeup.waitFor(20ms)) {
         publish(server.service(ctx.clock->now()));  // idle: the board's init, late answers
