@@ -507,20 +507,16 @@ void Driver::tryOpen(Nanos now) {
 
 void Driver::portLost(Nanos now, const std::string& reason) {
   ++status_.counters.port_errors;
-  status_.last_error = reason;
-  port_->close();
-  status_.port_open = false;
-  pending_.clear();
-  init_queue_.clear();
-  assembler_.clear();
   kicker_.end();
-  status_.state = DriverState::kDisconnected;
-  next_open_ = now + backoff_;
-  backoff_ = std::min(backoff_ * 2, config_.reconnect_backoff_max);
+  disconnect(now, reason);
 }
 
 void Driver::initFailed(Nanos now, const std::string& reason) {
   ++status_.counters.init_failures;
+  disconnect(now, reason);
+}
+
+void Driver::disconnect(Nanos now, const std::string& reason) {
   status_.last_error = reason;
   port_->close();
   status_.port_open = false;

@@ -252,6 +252,8 @@ class Driver {
   void reinitialize(Nanos now, const std::string& reason);
   void portLost(Nanos now, const std::string& reason);
   void initFailed(Nanos now, const std::string& reason);
+  /// Closes the port and forgets pending work; reopening waits for the backoff.
+  void disconnect(Nanos now, const std::string& reason);
   void buildInitSequence();
   bool feedbackFitsLevel(const FeedbackAnswer& fb) const;
   void updateKickerReady(Nanos now);
