@@ -16,7 +16,7 @@ omni_warnings(omni_integration_support)
 # program carries the option that silences exactly that check.
 set(omni_dds_test_sanitizer_sources "")
 if(OMNI_SANITIZE)
-  set(omni_dds_test_sanitizer_sources support/sanitizer_options.cpp)
+  set(omni_dds_test_sanitizer_sources "${CMAKE_CURRENT_SOURCE_DIR}/support/sanitizer_options.cpp")
 endif()
 
 # The second process of the DDS tests: echoes one topic from one domain to another.
