@@ -26,6 +26,7 @@ set(OMNI_IDL_FILES
   sim_tick
   health
   sim
+  match
 )
 
 set(omni_gen_root "${CMAKE_CURRENT_BINARY_DIR}/generated")

@@ -15,6 +15,7 @@
 #include "msg/camera_imagePubSubTypes.h"
 #include "msg/drive_commandPubSubTypes.h"
 #include "msg/healthPubSubTypes.h"
+#include "msg/matchPubSubTypes.h"
 #include "msg/odometryPubSubTypes.h"
 #include "msg/refereePubSubTypes.h"
 #include "msg/robot_statusPubSubTypes.h"
@@ -53,6 +54,9 @@ OMNI_DDS_TOPIC_TYPES(CameraSimFeatures, VisionFeatures);
 OMNI_DDS_TOPIC_TYPES(SimSensing, SimSensing);
 OMNI_DDS_TOPIC_TYPES(SimBoards, SimBoard);
 OMNI_DDS_TOPIC_TYPES(SimTruth, SimTruth);
+OMNI_DDS_TOPIC_TYPES(ArbiterCall, ArbiterCall);
+OMNI_DDS_TOPIC_TYPES(SimControl, SimControl);
+OMNI_DDS_TOPIC_TYPES(MatchReport, MatchReport);
 
 #undef OMNI_DDS_TOPIC_TYPES
 
@@ -80,6 +84,9 @@ decltype(auto) visitTopic(TopicId id, F&& f) {
     OMNI_DDS_VISIT(SimSensing);
     OMNI_DDS_VISIT(SimBoards);
     OMNI_DDS_VISIT(SimTruth);
+    OMNI_DDS_VISIT(ArbiterCall);
+    OMNI_DDS_VISIT(SimControl);
+    OMNI_DDS_VISIT(MatchReport);
 #undef OMNI_DDS_VISIT
   }
   throw std::invalid_argument("unknown TopicId");

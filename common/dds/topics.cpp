@@ -63,6 +63,21 @@ constexpr std::array<TopicSpec, kTopicCount> kTable{{
      "omni::msg::SimTruth",
      kOnField,
      {Reliability::Reliable, Durability::Volatile, 100, {}, {}}},
+    {TopicId::ArbiterCall,
+     "arbiter/call",
+     "omni::msg::ArbiterCall",
+     kOnField,
+     {Reliability::Reliable, Durability::TransientLocal, 32, {}, {}}},
+    {TopicId::SimControl,
+     "sim/control",
+     "omni::msg::SimControl",
+     kOnField,
+     {Reliability::Reliable, Durability::Volatile, 16, {}, {}}},
+    {TopicId::MatchReport,
+     "arbiter/report",
+     "omni::msg::MatchReport",
+     kOnField,
+     {Reliability::Reliable, Durability::TransientLocal, 1, {}, {}}},
 }};
 
 constexpr bool tableInIdOrder() {

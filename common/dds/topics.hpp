@@ -31,6 +31,12 @@
 //   time finds its emulated board's pty.
 // - sim/truth: reliable, keep last 100: experiment tools compute metrics from every tick; the
 //   depth lets a briefly slow tool catch up without the simulator ever waiting for it.
+// - arbiter/call: reliable, transient local, keep last 32: the arbiter's calls come in bursts
+//   (STOP, a set piece, START within a few ticks), every one must reach the test referee box in
+//   order, and a box started after the arbiter still gets the recent ones (it sends each seq once).
+// - sim/control: reliable, volatile, keep last 16: placements only matter to the running simulator.
+// - arbiter/report: reliable, transient local, keep last 1: the latest match statistics win; a
+//   tool that starts late sees them at once.
 // - system/health: reliable, transient local, keep last 1 per (team, robot, process) key. Reports
 //   are rare (about 1 Hz) and each one matters to a monitor (e.g. the last error before a crash),
 //   so reliability costs nothing here; keep last 1 means a slow monitor never blocks a service;
@@ -64,8 +70,11 @@ enum class TopicId : std::uint8_t {
   SimSensing,
   SimBoards,
   SimTruth,
+  ArbiterCall,
+  SimControl,
+  MatchReport,
 };
-inline constexpr std::size_t kTopicCount = 15;
+inline constexpr std::size_t kTopicCount = 18;
 
 enum class Reliability : std::uint8_t { BestEffort, Reliable };
 enum class Durability : std::uint8_t { Volatile, TransientLocal };

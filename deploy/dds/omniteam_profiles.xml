@@ -464,5 +464,68 @@
                 <data_sharing><kind>OFF</kind></data_sharing>
             </qos>
         </data_reader>
+        <!-- arbiter/call: the simulated referee's decisions for omni-refbox --auto -->
+        <data_writer profile_name="arbiter/call">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="arbiter/call">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_reader>
+        <!-- sim/control: ball and robot placements for the simulator -->
+        <data_writer profile_name="sim/control">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="sim/control">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>VOLATILE</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_reader>
+        <!-- arbiter/report: the match statistics so far -->
+        <data_writer profile_name="arbiter/report">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_writer>
+        <data_reader profile_name="arbiter/report">
+            <topic>
+                <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+            </topic>
+            <qos>
+                <reliability><kind>RELIABLE</kind></reliability>
+                <durability><kind>TRANSIENT_LOCAL</kind></durability>
+                <data_sharing><kind>OFF</kind></data_sharing>
+            </qos>
+        </data_reader>
     </profiles>
 </dds>

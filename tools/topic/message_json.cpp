@@ -17,12 +17,24 @@ constexpr std::array<const char*, 10> kStageNames{
     "STAGE_SECOND_HALF",        "STAGE_OVERTIME_BREAK",       "STAGE_OVERTIME_FIRST_HALF",
     "STAGE_OVERTIME_HALF_TIME", "STAGE_OVERTIME_SECOND_HALF", "STAGE_PENALTY_SHOOTOUT",
     "STAGE_POST_GAME"};
-constexpr std::array<const char*, 18> kCommandNames{
-    "COMMAND_NONE",     "COMMAND_STOP",        "COMMAND_START",    "COMMAND_DROP_BALL",
-    "COMMAND_KICKOFF",  "COMMAND_FREEKICK",    "COMMAND_GOALKICK", "COMMAND_THROWIN",
-    "COMMAND_CORNER",   "COMMAND_PENALTY",     "COMMAND_GOAL",     "COMMAND_PARK",
-    "COMMAND_RESET",    "COMMAND_END_PART",    "COMMAND_REPAIR",   "COMMAND_YELLOW_CARD",
-    "COMMAND_RED_CARD", "COMMAND_SUBSTITUTION"};
+constexpr std::array<const char*, 30> kCommandNames{
+    "COMMAND_NONE",          "COMMAND_STOP",
+    "COMMAND_START",         "COMMAND_DROP_BALL",
+    "COMMAND_KICKOFF",       "COMMAND_FREEKICK",
+    "COMMAND_GOALKICK",      "COMMAND_THROWIN",
+    "COMMAND_CORNER",        "COMMAND_PENALTY",
+    "COMMAND_GOAL",          "COMMAND_PARK",
+    "COMMAND_RESET",         "COMMAND_END_PART",
+    "COMMAND_REPAIR",        "COMMAND_YELLOW_CARD",
+    "COMMAND_RED_CARD",      "COMMAND_SUBSTITUTION",
+    "COMMAND_SUBGOAL",       "COMMAND_REPAIR_END",
+    "COMMAND_DOUBLE_YELLOW", "COMMAND_IS_ALIVE",
+    "COMMAND_FIRST_HALF",    "COMMAND_SECOND_HALF",
+    "COMMAND_FIRST_HALF_OVERTIME", "COMMAND_SECOND_HALF_OVERTIME",
+    "COMMAND_HALF_TIME",     "COMMAND_END_GAME",
+    "COMMAND_GAME_OVER",     "COMMAND_WELCOME"};
+constexpr std::array<const char*, 2> kSimControlNames{"SIM_CONTROL_PLACE_BALL",
+                                                      "SIM_CONTROL_PLACE_ROBOT"};
 constexpr std::array<const char*, 5> kRoleNames{"ROLE_NONE", "ROLE_GOALKEEPER", "ROLE_ATTACKER",
                                                 "ROLE_SUPPORTER", "ROLE_DEFENDER"};
 constexpr std::array<const char*, 7> kIntentionNames{
@@ -131,9 +143,19 @@ OMNI_JSON_BEGIN(Odometry)
   F(robot) F(seq) F(stamp_ns) F(interval_ns) F(wheel_speeds) F(increment)
 OMNI_JSON_END
 
+OMNI_JSON_BEGIN(RobotPenalty) F(team) F(robot) F(yellow_cards) F(red_card) F(in_repair) OMNI_JSON_END
 OMNI_JSON_BEGIN(RefereeState)
   F(stamp_ns) F(stage) F(last_command) F(command_target_team) F(score) F(set_piece_owner)
-  F(command_counter)
+  F(command_counter) F(command_robot) F(connected) F(penalties)
+OMNI_JSON_END
+
+OMNI_JSON_BEGIN(ArbiterCall) F(seq) F(sim_time_ns) F(command) F(target_team) F(robot) OMNI_JSON_END
+OMNI_JSON_BEGIN(SimControl)
+  F(seq) F(kind) F(position) F(velocity) F(team) F(robot) F(pose)
+OMNI_JSON_END
+OMNI_JSON_BEGIN(ViolationCount) F(kind) F(team) F(count) OMNI_JSON_END
+OMNI_JSON_BEGIN(MatchReport)
+  F(sim_time_ns) F(stage) F(last_command) F(score) F(shots) F(possession) F(violations) F(finished)
 OMNI_JSON_END
 
 OMNI_JSON_BEGIN(RobotStatus)
@@ -181,5 +203,6 @@ Json toJson(msg::RefereeCommand value) { return enumJson(value, kCommandNames); 
 Json toJson(msg::Role value) { return enumJson(value, kRoleNames); }
 Json toJson(msg::Intention value) { return enumJson(value, kIntentionNames); }
 Json toJson(msg::SimEventKind value) { return enumJson(value, kSimEventNames); }
+Json toJson(msg::SimControlKind value) { return enumJson(value, kSimControlNames); }
 
 }  // namespace omni::tools::topic

@@ -21,6 +21,7 @@
 #include "msg/camera_image.h"
 #include "msg/drive_command.h"
 #include "msg/health.h"
+#include "msg/match.h"
 #include "msg/odometry.h"
 #include "msg/referee.h"
 #include "msg/robot_status.h"
@@ -50,7 +51,12 @@ Json toJson(const msg::DriveCommand& m, const JsonOptions& options = {});
 Json toJson(const msg::CycleTimeStats& m, const JsonOptions& options = {});
 Json toJson(const msg::Health& m, const JsonOptions& options = {});
 Json toJson(const msg::Odometry& m, const JsonOptions& options = {});
+Json toJson(const msg::RobotPenalty& m, const JsonOptions& options = {});
 Json toJson(const msg::RefereeState& m, const JsonOptions& options = {});
+Json toJson(const msg::ArbiterCall& m, const JsonOptions& options = {});
+Json toJson(const msg::SimControl& m, const JsonOptions& options = {});
+Json toJson(const msg::ViolationCount& m, const JsonOptions& options = {});
+Json toJson(const msg::MatchReport& m, const JsonOptions& options = {});
 Json toJson(const msg::RobotStatus& m, const JsonOptions& options = {});
 Json toJson(const msg::SimSensing& m, const JsonOptions& options = {});
 Json toJson(const msg::SimBoard& m, const JsonOptions& options = {});
@@ -74,5 +80,6 @@ Json toJson(msg::RefereeCommand value);
 Json toJson(msg::Role value);
 Json toJson(msg::Intention value);
 Json toJson(msg::SimEventKind value);
+Json toJson(msg::SimControlKind value);
 
 }  // namespace omni::tools::topic

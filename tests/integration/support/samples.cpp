@@ -169,6 +169,15 @@ void fill(msg::RefereeState& m, SampleRng& rng) {
   m.score()[1] = static_cast<std::uint8_t>(rng.integer(1, 9));
   m.set_piece_owner(1);
   m.command_counter(counter(rng));
+  m.command_robot(static_cast<std::uint8_t>(rng.integer(1, 99)));
+  m.connected(true);
+  msg::RobotPenalty p;
+  p.team(1);
+  p.robot(static_cast<std::uint8_t>(rng.integer(1, 99)));
+  p.yellow_cards(1);
+  p.red_card(true);
+  p.in_repair(true);
+  m.penalties().push_back(p);
 }
 
 void fill(msg::SimTick& m, SampleRng& rng) {
@@ -239,6 +248,42 @@ void fill(msg::SimTruth& m, SampleRng& rng) {
   e.goal_side(1);
   m.events().push_back(e);
   m.lockstep_timeouts(static_cast<std::uint64_t>(rng.integer(1, 99)));
+}
+
+void fill(msg::ArbiterCall& m, SampleRng& rng) {
+  m.seq(counter(rng));
+  m.sim_time_ns(stamp(rng));
+  m.command(msg::COMMAND_THROWIN);
+  m.target_team(teamSlot(rng));
+  m.robot(robotNumber(rng));
+}
+
+void fill(msg::SimControl& m, SampleRng& rng) {
+  m.seq(counter(rng));
+  m.kind(msg::SIM_CONTROL_PLACE_ROBOT);
+  m.position(vec2(rng, 9.0));
+  m.velocity(vec2(rng, 5.0));
+  m.team(teamSlot(rng));
+  m.robot(robotNumber(rng));
+  m.pose(pose(rng));
+}
+
+void fill(msg::MatchReport& m, SampleRng& rng) {
+  m.sim_time_ns(stamp(rng));
+  m.stage(msg::STAGE_SECOND_HALF);
+  m.last_command(msg::COMMAND_GOALKICK);
+  m.score()[0] = static_cast<std::uint8_t>(rng.integer(1, 9));
+  m.score()[1] = static_cast<std::uint8_t>(rng.integer(1, 9));
+  m.shots()[0] = counter(rng);
+  m.shots()[1] = counter(rng);
+  m.possession()[0] = rng.real(0.1, 0.5);
+  m.possession()[1] = rng.real(0.1, 0.5);
+  msg::ViolationCount v;
+  v.kind("ball_holding");
+  v.team(teamSlot(rng));
+  v.count(counter(rng));
+  m.violations().push_back(v);
+  m.finished(true);
 }
 
 }  // namespace omni::test

@@ -11,6 +11,7 @@
 #include "msg/camera_image.h"
 #include "msg/drive_command.h"
 #include "msg/health.h"
+#include "msg/match.h"
 #include "msg/odometry.h"
 #include "msg/referee.h"
 #include "msg/robot_status.h"
@@ -53,6 +54,9 @@ void fill(msg::Health& m, SampleRng& rng);
 void fill(msg::SimSensing& m, SampleRng& rng);
 void fill(msg::SimBoard& m, SampleRng& rng);
 void fill(msg::SimTruth& m, SampleRng& rng);
+void fill(msg::ArbiterCall& m, SampleRng& rng);
+void fill(msg::SimControl& m, SampleRng& rng);
+void fill(msg::MatchReport& m, SampleRng& rng);
 
 /// A sample of T whose every field is set from `seed`.
 template <class T>
