@@ -259,11 +259,12 @@ FeedbackAnswer Tmc200Emulator::feedback() {
 
 void Tmc200Emulator::setPort1(int value) {
   const bool was_firing = (port1_ & 1) != 0, firing = (value & 1) != 0;
+  const nanoseconds edge = config_.port_edge_clock ? config_.port_edge_clock(now_) : now_;
   if (!was_firing && firing) {
-    kick_start_ = now_;
+    kick_start_ = edge;
     kick_high_ = (value & 2) != 0;
   } else if (was_firing && !firing && kick_start_) {
-    kick_events_.push_back(KickEvent{*kick_start_, now_ - *kick_start_, kick_high_});
+    kick_events_.push_back(KickEvent{*kick_start_, std::max(nanoseconds(0), edge - *kick_start_), kick_high_});
     kick_start_.reset();
   }
   port1_ = value;

@@ -88,6 +88,10 @@ struct EmulatorConfig {
   std::chrono::nanoseconds physics_step = std::chrono::milliseconds(1);
   FaultConfig faults{};
   WheelDynamicsHook wheel_hook;        ///< empty: the built-in motor model
+  /// The time of an edge on port 1 (the kicker), given the board's clock. Empty: the board's
+  /// clock. field_sim's lockstep bridge adds the wall time since the tick began: the board's
+  /// clock stands still during a lockstep tick, while the PC times a kick pulse in real time.
+  std::function<std::chrono::nanoseconds(std::chrono::nanoseconds)> port_edge_clock;
   /// Throws std::invalid_argument naming the field unless every value is in range.
   void validate() const;
 };

@@ -17,6 +17,10 @@ BoardBridge::BoardBridge(RobotKey robot, const core::RobotGeometry& geometry,
     out.wheel_speed_mps = actual_;
     return out;
   };
+  config.port_edge_clock = [this](std::chrono::nanoseconds board_now) {
+    return board_now + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                           std::chrono::steady_clock::now() - tick_began_);
+  };
   host_ = std::make_unique<hw::tmc200::EmulatorHost>(std::move(config));
 }
 
@@ -24,18 +28,23 @@ void BoardBridge::service(std::chrono::milliseconds wait) { host_->service(wait)
 
 void BoardBridge::beginTick(std::uint64_t /*tick*/) {
   lines_at_tick_ = host_->emulator().counters().lines_received;
+  tick_began_ = std::chrono::steady_clock::now();
 }
 
 bool BoardBridge::answered() const {
-  // A cycle's command is an SV, or SP1L in a kick cycle; status polls (GADC, GWTEM) are not.
+  // A cycle's command is an SV, or a kick pulse (SP1L fire ... SP1L 0) in a kick cycle; status
+  // polls (GADC, GWTEM) are not. A pulse still running is no answer yet: ending the tick would
+  // cut it at the tick's length.
   const auto& board = host_->emulator();
   const std::uint64_t fresh = board.counters().lines_received - lines_at_tick_;
   const auto& lines = board.receivedLines();
   const std::size_t n = std::min<std::size_t>(fresh, lines.size());
+  bool kick_line = false;
   for (std::size_t i = lines.size() - n; i < lines.size(); ++i) {
-    if (lines[i].rfind("SV", 0) == 0 || lines[i].rfind("SP1L", 0) == 0) return true;
+    if (lines[i].rfind("SV", 0) == 0) return true;
+    if (lines[i].rfind("SP1L", 0) == 0) kick_line = true;
   }
-  return false;
+  return kick_line && (board.port1() & 1) == 0;
 }
 
 RobotCommand BoardBridge::command(std::uint64_t tick) {
@@ -81,7 +90,7 @@ int kickStrengthOfPulse(const hw::tmc200::KickEvent& pulse, const hw::tmc200::Ki
       best = s;
     }
   }
-  return std::min(best, 127);
+  return best;
 }
 
 }  // namespace omni::field_sim

@@ -4,8 +4,15 @@
 // robot_server talks to the board exactly as to a real one (hw/tmc200). The board's wheel
 // model is the simulator: its feedback reports the simulated wheels' actual speeds, and each
 // SV set point (in the board's velocity mode) becomes the robot's drive command for the tick,
-// through the forward kinematics (3.3). An SV (or a kicker SP1L) received after a tick was
-// published counts as the robot's answer for that tick in lockstep.
+// through the forward kinematics (3.3). An SV received after a tick was published counts as
+// the robot's answer for that tick in lockstep; in a kick cycle (SP1L instead of SV) the answer
+// is the whole pulse: the SP1L that fires and the SP1L that ends it.
+//
+// Kick strength through the pulse. The driver times the pulse on the PC (0.5–32 ms), and the
+// board's clock stands still during a lockstep tick, so the edges of port 1 are timestamped
+// with the board's clock plus the wall time since beginTick(): the pulse's duration as it
+// passed the pty, which the nearest of the 128 strengths then decodes (kickStrengthOfPulse).
+// Nothing else on the board sees that sub-tick time: feedback and odometry stay on tick time.
 
 #include <array>
 #include <cstdint>
@@ -33,7 +40,7 @@ class BoardBridge {
 
   /// Marks the start of tick `tick`: answers from here on count for it.
   void beginTick(std::uint64_t tick);
-  /// True once the board received an SV or a kicker SP1L since beginTick().
+  /// True once the board received an SV since beginTick(), or an SP1L pulse that has ended.
   bool answered() const;
 
   /// The drive command the board's set points and kicks amount to, for tick `tick`.
@@ -54,10 +61,11 @@ class BoardBridge {
   std::array<double, 3> setpoint_{0.0, 0.0, 0.0};
   bool enabled_ = false;
   std::uint64_t lines_at_tick_ = 0;
+  std::chrono::steady_clock::time_point tick_began_ = std::chrono::steady_clock::now();
   int pending_kick_ = 0;
 };
 
-/// The kick strength (1..127, 0 for none) of a pulse seen on the board's port.
+/// The kick strength (1..128, 0 for none) of a pulse seen on the board's port.
 int kickStrengthOfPulse(const hw::tmc200::KickEvent& pulse, const hw::tmc200::KickerConfig& kicker);
 
 }  // namespace omni::field_sim

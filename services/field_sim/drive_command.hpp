@@ -18,8 +18,8 @@ struct RobotKey {
 /// "team/id", for error messages and logs.
 std::string toString(RobotKey key);
 
-/// Largest kick strength (the kicker's 128 steps: 0 = no kick, 1..127).
-inline constexpr int kMaxKickStrength = 127;
+/// Largest kick strength (the kicker's 128 steps: 0 = no kick, 1..128).
+inline constexpr int kMaxKickStrength = 128;
 
 /// One robot's drive command for one tick: robot-frame velocity and an optional kick. `tick` is
 /// the tick whose sensor data the command answers (stamp_ns / tick length on the DDS side).
@@ -34,7 +34,7 @@ struct RobotCommand {
 };
 
 /// Bounds a command must respect to be applied: |(vx, vy)| ≤ max_speed, |ω| ≤ max_omega,
-/// kick in 0..127, every value finite. The bounds reject garbage, not fast commands: a robot's
+/// kick in 0..128, every value finite. The bounds reject garbage, not fast commands: a robot's
 /// wheels saturate long before them (top speed ≈ 2.2 m/s).
 struct CommandLimits {
   double max_speed = 5.0;   ///< [m/s]

@@ -121,7 +121,7 @@ struct RobotBodyConfig {
   /// ... and this far off the robot's x axis [m] (the kicker rod is ≈ 4 cm wide; the pad
   /// around it still transfers the kick).
   double kick_half_width = 0.08;
-  /// Ball speed at strength 127 [m/s] (thesis ch. 2: "nearly 10 m/s"); linear in strength.
+  /// Ball speed at strength 128 [m/s] (thesis ch. 2: "nearly 10 m/s"); linear in strength.
   double max_kick_speed = 10.0;
 };
 

@@ -42,7 +42,7 @@ class RobotFront {
   bool inKickRegion(const Vec2& ball) const;
   /// True iff a ball at `ball` (robot frame) touches the front within ±capture_half_angle.
   bool inCaptureZone(const Vec2& ball) const;
-  /// Ball speed for a kick strength 0..127: linear, max_kick_speed at 127, 0 for 0.
+  /// Ball speed for a kick strength 0..128: linear, max_kick_speed at 128, 0 for 0.
   double kickSpeed(int strength) const;
   /// The hold law above: can the dribbler give the ball `required` [m/s², any frame] along
   /// push axis `n` (unit, robot centre → ball, same frame)?

@@ -51,7 +51,7 @@ class MotorBoard {
  public:
   virtual ~MotorBoard() = default;
   /// One control cycle: the wheel speed set points [m/s, finite, within the wheel limit] and a
-  /// kick strength (0 = none, 1..127).
+  /// kick strength (0 = none, 1..128).
   virtual BoardReport cycle(std::int64_t now_ns, const Eigen::Vector3d& wheel_speeds,
                             int kick_strength) = 0;
   /// Between cycles: reads the answers that arrived, runs the board's timeouts. Never blocks.

@@ -1,6 +1,7 @@
 #include "robot_server/tmc200_board.hpp"
 
 #include <algorithm>
+#include <thread>
 #include <utility>
 
 #include "tmc200/odometry.hpp"
@@ -37,6 +38,7 @@ BoardReport Tmc200Board::cycle(std::int64_t now_ns, const Eigen::Vector3d& wheel
       harvest();
       missing = !awaitAnswers(now);
     }
+    if (kicked && r.kick) missing = !runPulse(now, *r.kick) || missing;
   }
   BoardReport out = report();
   out.command_sent = sent;
@@ -49,6 +51,16 @@ BoardReport Tmc200Board::service(std::int64_t now_ns) {
   driver_.service(tmc::Nanos(now_ns));
   harvest();
   return report();
+}
+
+bool Tmc200Board::runPulse(tmc::Nanos now, const tmc::KickPulse& pulse) {
+  // The simulated board's clock stands still during the cycle, so the pulse runs in real time
+  // here and its end (SP1L 0) goes out at the pulse's end in the driver's time.
+  std::this_thread::sleep_for(pulse.duration);
+  const tmc::Nanos end = now + pulse.duration;
+  driver_.service(end);
+  harvest();
+  return awaitAnswers(end);
 }
 
 bool Tmc200Board::awaitAnswers(tmc::Nanos now) {

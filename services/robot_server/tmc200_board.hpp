@@ -12,7 +12,11 @@
 // whole (re)initialisation within one cycle (each init command is sent after the previous
 // answer); when the board became ready during the wait, the cycle's set points go out at once
 // (a second driver cycle at the same time) and their answer is awaited too. The wait is the
-// only wall-clock dependence besides the realtime loop itself; the driver's own timeouts run
+// only wall-clock dependence besides the realtime loop itself, with one more in a kick cycle:
+// the kick pulse (0.5–32 ms) is timed in real time within the cycle — the adapter sleeps the
+// pulse's duration and services the driver at the pulse's end, so SP1L 0 follows SP1L <fire>
+// after the pulse's length on the line, where the emulated board measures it (the strength
+// reaches the simulated ball; field_sim's BoardBridge waits for the whole pulse); the driver's own timeouts run
 // on the time it is given. With answer_wait = 0 (realtime) cycle() never blocks and the caller
 // reads answers with waitReadable()/service() between cycles.
 //
@@ -60,6 +64,9 @@ class Tmc200Board final : public MotorBoard {
   /// Waits for the answers to every pending command (bounded by answer_wait_); false when the
   /// wait ran out with commands still pending.
   bool awaitAnswers(hw::tmc200::Nanos now);
+  /// Lockstep kick cycle: lets `pulse` run its length in real time, ends it and awaits the
+  /// answer; false when that answer did not come within answer_wait.
+  bool runPulse(hw::tmc200::Nanos now, const hw::tmc200::KickPulse& pulse);
   BoardReport report();
 
   hw::tmc200::Driver driver_;

@@ -3,3 +3,10 @@ omni_test(test_field_sim
           test_sensors.cpp test_commands.cpp test_lockstep_gate.cpp test_determinism.cpp
   LIBS omni_field_sim_logic
   LABELS unit)
+
+# The kick through the serial path: robot_server's board adapter against field_sim's bridge.
+omni_test(test_field_sim_board
+  SOURCES test_board_kick.cpp
+  LIBS omni_field_sim_node omni_robot_server_board
+  LABELS unit
+  TIMEOUT 60)

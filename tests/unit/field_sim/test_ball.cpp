@@ -85,7 +85,7 @@ TEST(Ball, BouncesOffARobot) {
 }
 
 TEST(Ball, KickGivesTheMappedSpeedAlongTheHeading) {
-  for (int strength : {1, 64, 127}) {
+  for (int strength : {1, 64, 128}) {
     const double heading = 1.0;
     FieldSimConfig c = quietConfig({robotAt(0, 1, 0.0, 0.0, heading)});
     c.ball.rolling_deceleration = 0.0;
@@ -94,7 +94,7 @@ TEST(Ball, KickGivesTheMappedSpeedAlongTheHeading) {
     const double floor = 0.25 + 0.11 - 0.22 / 3.0;
     sim.placeBall(floor * core::unitVector(heading));
     const TickResult& r = sim.step({test::drive(kRobot, 0, 0.0, 0.0, 0.0, strength)});
-    const double expected = 10.0 * strength / 127.0;
+    const double expected = 10.0 * strength / 128.0;
     const auto kicks = eventsOf(r.events, EventKind::kKick);
     ASSERT_EQ(kicks.size(), 1u) << strength;
     EXPECT_NEAR(kicks[0].kick_speed, expected, 1e-12);

@@ -19,11 +19,11 @@ TEST(CommandValidity, LimitsAndFiniteness) {
   auto valid = [&](double vx, double vy, double w, int kick) {
     return commandValid(test::drive(kRobot, 0, vx, vy, w, kick), limits);
   };
-  EXPECT_TRUE(valid(3.0, 4.0, 20.0, 127));  // |v| = 5 exactly, |ω| = 20, kick 127: in range
+  EXPECT_TRUE(valid(3.0, 4.0, 20.0, 128));  // |v| = 5 exactly, |ω| = 20, kick 128: in range
   EXPECT_TRUE(valid(0.0, 0.0, -20.0, 0));
   EXPECT_FALSE(valid(3.0, 4.01, 0.0, 0));
   EXPECT_FALSE(valid(0.0, 0.0, 20.01, 0));
-  EXPECT_FALSE(valid(0.0, 0.0, 0.0, 128));
+  EXPECT_FALSE(valid(0.0, 0.0, 0.0, 129));
   EXPECT_FALSE(valid(0.0, 0.0, 0.0, -1));
   EXPECT_FALSE(valid(std::nan(""), 0.0, 0.0, 0));
   EXPECT_FALSE(valid(0.0, std::numeric_limits<double>::infinity(), 0.0, 0));
@@ -37,7 +37,7 @@ TEST(Commands, InvalidCommandsAreCountedAndNeverApplied) {
       test::drive(kRobot, 1, std::nan(""), 0.0, 0.0),
       test::drive(kRobot, 2, 6.0, 0.0, 0.0),
       test::drive(kRobot, 3, 0.0, 0.0, 25.0),
-      test::drive(kRobot, 4, 0.0, 0.0, 0.0, 128),
+      test::drive(kRobot, 4, 0.0, 0.0, 0.0, 129),
       test::drive(kRobot, 5, 0.0, -std::numeric_limits<double>::infinity(), 0.0),
       test::drive(kRobot, 6, 0.0, 0.0, 0.0, -3),
   };

@@ -41,7 +41,7 @@ std::vector<TickResult> run(const FieldSimConfig& c, int ticks) {
   FieldSimulation sim(c);
   std::mt19937_64 rng(99);  // the robots' "behaviour", the same in every run
   std::uniform_real_distribution<double> v(-2.0, 2.0);
-  std::uniform_int_distribution<int> kick(0, 127);
+  std::uniform_int_distribution<int> kick(0, 128);
   std::vector<TickResult> out{sim.latest()};
   std::vector<RobotCommand> cmds;
   for (int k = 0; k < ticks; ++k) {

@@ -122,7 +122,7 @@ TEST_F(RobotServerTest, InvalidCommandsAreDroppedCountedAndNeverSent) {
   other_robot.robot(kRobot + 1);
   const std::vector<msg::DriveCommand> bad = {
       command(kTick, nan, 0.0, 0.0),  command(kTick, 0.0, inf, 0.0), command(kTick, 0.0, 0.0, -inf),
-      command(kTick, 4.0, 3.5, 0.0),  command(kTick, 0.0, 0.0, 20.5), command(kTick, 0.0, 0.0, 0.0, 128),
+      command(kTick, 4.0, 3.5, 0.0),  command(kTick, 0.0, 0.0, 20.5), command(kTick, 0.0, 0.0, 0.0, 129),
       command(-kTick, 0.1, 0.0, 0.0), other_robot};
   for (const msg::DriveCommand& c : bad) {
     const auto out = server.onDriveCommand(c, 0);
@@ -134,9 +134,9 @@ TEST_F(RobotServerTest, InvalidCommandsAreDroppedCountedAndNeverSent) {
   EXPECT_EQ(counter(frame::kInvalidMessages), bad.size());
   for (const auto& c : board.cycles) EXPECT_TRUE(c.wheels.allFinite());
   // Exactly at the limits is fine.
-  EXPECT_TRUE(server.onDriveCommand(command(kTick, 3.0, 4.0, 20.0, 127), 0).accepted);
+  EXPECT_TRUE(server.onDriveCommand(command(kTick, 3.0, 4.0, 20.0, 128), 0).accepted);
   EXPECT_EQ(board.cycles.size(), 2u);
-  EXPECT_EQ(board.cycles[1].kick, 127);
+  EXPECT_EQ(board.cycles[1].kick, 128);
 }
 
 TEST_F(RobotServerTest, OlderOrLateCommandsAreDropped) {
@@ -230,11 +230,11 @@ TEST_F(RealtimeRobotServerTest, KickGoesToTheBoardOnce) {
 
 TEST_F(RobotServerTest, KickStrengthIsForwarded) {
   server.onDriveCommand(command(0, 0.0, 0.0, 0.0, 1), 0);
-  server.onDriveCommand(command(kTick, 0.0, 0.0, 0.0, 127), 0);
+  server.onDriveCommand(command(kTick, 0.0, 0.0, 0.0, 128), 0);
   server.onDriveCommand(command(2 * kTick, 0.0, 0.0, 0.0, 0), 0);
   ASSERT_EQ(board.cycles.size(), 3u);
   EXPECT_EQ(board.cycles[0].kick, 1);
-  EXPECT_EQ(board.cycles[1].kick, 127);
+  EXPECT_EQ(board.cycles[1].kick, 128);
   EXPECT_EQ(board.cycles[2].kick, 0);
 }
 
