@@ -5,7 +5,8 @@ namespace omni::frame {
 const std::vector<std::string>& serviceSections() {
   static const std::vector<std::string> names = {
       "image_server", "image_processor", "environment_model", "tactics",
-      "robot_server", "comm_server",     "referee_bridge",    "field_sim"};
+      "robot_server", "comm_server",     "referee_bridge",    "field_sim",
+      "arbiter"};
   return names;
 }
 
