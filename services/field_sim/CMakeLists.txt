@@ -24,7 +24,7 @@ target_link_libraries(omni_field_sim_logic PUBLIC omni_core_kinematics omni_core
 omni_warnings(omni_field_sim_logic)
 
 # The process: the logic above bound to the emulated boards and the field domain.
-add_library(omni_field_sim_node STATIC board_bridge.cpp field_sim_settings.cpp sim_messages.cpp)
+add_library(omni_field_sim_node STATIC board_bridge.cpp field_sim_settings.cpp sim_messages.cpp sim_control.cpp)
 target_link_libraries(omni_field_sim_node PUBLIC omni_field_sim_logic omni_tmc200_emulator omni_tmc200 omni_frame omni_msgs)
 omni_warnings(omni_field_sim_node)
 

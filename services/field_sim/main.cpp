@@ -15,8 +15,10 @@
 #include "field_sim/field_sim_settings.hpp"
 #include "field_sim/field_simulation.hpp"
 #include "field_sim/lockstep_gate.hpp"
+#include "field_sim/sim_control.hpp"
 #include "field_sim/sim_messages.hpp"
 #include "frame/cli.hpp"
+#include "msg/matchPubSubTypes.h"
 #include "msg/simPubSubTypes.h"
 #include "msg/sim_tickPubSubTypes.h"
 #include "service/health_publisher.hpp"
@@ -48,6 +50,9 @@ int run(frame::ServiceContext& ctx) {
   dds::Writer<msg::SimTruth, msg::SimTruthPubSubType> truth_writer(field, dds::TopicId::SimTruth);
   dds::Writer<msg::SimTick, msg::SimTickPubSubType> tick_writer(field, dds::TopicId::SimTick);
   service::HealthPublisher health(field, ctx);
+  // sim/control (the arbiter's ball placements): taken and applied right before each step.
+  dds::Reader<msg::SimControl, msg::SimControlPubSubType> control_reader(field, dds::TopicId::SimControl);
+  field_sim::SimControlCounters control_counters;
 
   for (std::size_t i = 0; i < boards.size(); ++i) {
     const field_sim::RobotConfig& r = settings.sim.robots[i];
@@ -67,6 +72,7 @@ int run(frame::ServiceContext& ctx) {
 
   field_sim::LockstepGate gate(sim.robotKeys(), settings.lockstep_timeout_ms);
   frame::RateLimitedLog timeouts_log(ctx.log, "lockstep: {} ticks released by timeout", std::chrono::seconds(5));
+  frame::RateLimitedLog control_log(ctx.log, "sim/control: dropped {} bad placements", std::chrono::seconds(5));
 
   auto publish = [&](const field_sim::TickResult& tick) {
     const std::int64_t stamp = static_cast<std::int64_t>(tick.tick) * tick_ns.count();
@@ -116,6 +122,12 @@ int run(frame::ServiceContext& ctx) {
     const auto cycle_start = Clock::now();
     std::vector<field_sim::RobotCommand> commands;
     for (auto& b : boards) commands.push_back(b->command(tick));
+    for (const msg::SimControl& c : control_reader.takeAll()) {
+      if (const auto problem = field_sim::applySimControl(sim, c, control_counters)) {
+        ctx.health.count(frame::kInvalidMessages);
+        control_log.record(static_cast<std::int64_t>(tick) * tick_ns.count(), *problem);
+      }
+    }
     const field_sim::TickResult& result = sim.step(commands);
     for (std::size_t i = 0; i < boards.size(); ++i) {
       boards[i]->finishTick(result.robots[i].wheel_actual, tick_ns);

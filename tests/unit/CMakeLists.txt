@@ -5,3 +5,6 @@ foreach(dir eval tools frame field_sim tmc200 robot_server comm_server image_ser
             environment_model tactics config)
   add_subdirectory(${dir})
 endforeach()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/arbiter/CMakeLists.txt")
+  add_subdirectory(arbiter)
+endif()

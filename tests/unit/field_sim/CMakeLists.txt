@@ -10,3 +10,9 @@ omni_test(test_field_sim_board
   LIBS omni_field_sim_node omni_robot_server_board
   LABELS unit
   TIMEOUT 60)
+
+# sim/control applied to the simulation (the process's node library).
+omni_test(test_field_sim_control
+  SOURCES test_sim_control.cpp
+  LIBS omni_field_sim_node
+  LABELS unit)
