@@ -89,3 +89,17 @@ image_server:
 
 image_processor:
   min_confidence: 0.0      # candidates below this confidence are not passed on (0 keeps all)
+
+# --- referee_bridge: the team's TCP client of the MSL referee box (base station) -----------
+
+referee_bridge:
+  refbox: 127.0.0.1:28097  # the RefBox as HOST:PORT; --refbox HOST:PORT overrides it
+  protocol: json           # json: RefBox 2.x (NUL-framed JSON) | legacy: one byte per command
+  # More keys, shown with their defaults (services/referee_bridge/referee_bridge_settings.hpp):
+  #   team_id: 224.16.32.127    the team's RefBox id until WELCOME names it; by default
+  #                             224.16.32.127 for slot 0 and 224.16.32.127:1 for slot 1 (what a
+  #                             local RefBox gives two LOCALHOST clients)
+  #   legacy_cyan_slot: 0       legacy: the slot the upper-case (cyan) commands are for
+  #   worldstate_hz: 10         worldstate messages per second to the box, 1 .. 20
+  #   reconnect_initial_ms: 200 first reconnect delay; it doubles up to reconnect_max_ms
+  #   reconnect_max_ms: 5000

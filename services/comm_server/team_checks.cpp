@@ -87,7 +87,7 @@ std::optional<std::string> checkRefereeState(const msg::RefereeState& m) {
     return "unknown stage " + std::to_string(static_cast<std::uint32_t>(m.stage()));
   }
   if (static_cast<std::uint32_t>(m.last_command()) >
-      static_cast<std::uint32_t>(msg::COMMAND_SUBSTITUTION)) {
+      static_cast<std::uint32_t>(msg::COMMAND_WELCOME)) {  // the enum's last command
     return "unknown command " + std::to_string(static_cast<std::uint32_t>(m.last_command()));
   }
   if (!teamSlotOrNone(m.command_target_team()) || !teamSlotOrNone(m.set_piece_owner())) {

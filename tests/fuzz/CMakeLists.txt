@@ -34,3 +34,6 @@ add_test(NAME fuzz_tmc200_parser
           "${CMAKE_CURRENT_BINARY_DIR}/fuzz_tmc200_parser")
 math(EXPR fuzz_timeout "${OMNI_FUZZ_SECONDS} + 120")
 set_tests_properties(fuzz_tmc200_parser PROPERTIES LABELS fuzz TIMEOUT ${fuzz_timeout})
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_refbox_parser.cmake")
+  include("${CMAKE_CURRENT_SOURCE_DIR}/fuzz_refbox_parser.cmake")
+endif()

@@ -220,7 +220,15 @@ TEST_F(CommServerTest, RefereeStateIsRelayedUnchangedOrDroppedWhenBad) {
   bad = referee();
   bad.command_target_team(msg::NO_TEAM);
   EXPECT_TRUE(server.onRefereeState(bad).message) << "NO_TEAM is a valid target";
-  EXPECT_EQ(counter(frame::kInvalidMessages), 2u);
+  msg::RefereeState late = referee();
+  late.last_command(msg::COMMAND_HALF_TIME);
+  EXPECT_TRUE(server.onRefereeState(late).message) << "every command of the RefBox 2.x table";
+  late.last_command(msg::COMMAND_WELCOME);
+  EXPECT_TRUE(server.onRefereeState(late).message);
+  bad = referee();
+  bad.last_command(static_cast<msg::RefereeCommand>(msg::COMMAND_WELCOME + 1));
+  EXPECT_FALSE(server.onRefereeState(bad).message);
+  EXPECT_EQ(counter(frame::kInvalidMessages), 3u);
 }
 
 TEST_F(CommServerTest, TeamTrafficIsCountedAndItsRateReportedPerSecond) {
