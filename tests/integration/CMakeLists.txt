@@ -45,3 +45,6 @@ target_compile_definitions(test_dds_config PRIVATE
 add_subdirectory(tmc200)
 add_subdirectory(topic)
 add_subdirectory(stack)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/refbox/CMakeLists.txt")
+  add_subdirectory(refbox)
+endif()
