@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
 done
 [ -f "$config" ] || { echo "robot.sh: config file '$config' not found" >&2; exit 2; }
 bin="$OMNI_BUILD/bin"
-processes=(robot_server image_server image_processor environment_model tactics comm_server)
+mapfile -t processes < <(grep -E '^[a-z_]+$' "$OMNI_ROOT/deploy/robot_processes")  # the one list
 for p in "${processes[@]}"; do
   [ -x "$bin/$p" ] || { echo "robot.sh: $bin/$p is not built (run deploy/test.sh or cmake --build build)" >&2; exit 2; }
 done

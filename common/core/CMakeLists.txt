@@ -1,6 +1,6 @@
 # common/core: the thesis' models, controllers, filters and planners. Eigen only; no I/O,
 # no threads, no globals. One library per module (in dependency order); omni_core links them all.
-foreach(dir geometry kinematics paths control filters dribbling planning)
+foreach(dir geometry kinematics paths control filters dribbling planning nmpc)
   add_subdirectory(${dir})
 endforeach()
 

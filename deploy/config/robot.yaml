@@ -6,7 +6,7 @@
 # sections of the other processes. A key that is unknown, misspelt, of the wrong type or out of
 # range stops the process with exit code 2 and one line naming the file, line, key path and the
 # expected value, e.g.
-#   tactics: config error: deploy/config/robot.yaml:32: tactics.controller: expected one of op|vv, got 'xx'
+#   tactics: config error: deploy/config/robot.yaml:32: tactics.controller: expected one of op|vv|nmpc-op|nmpc-vv, got 'xx'
 #
 # Merge order: each process's built-in defaults < this file < --set KEY=VALUE < --team / --robot.
 # `<process> --config FILE --print-config` prints the effective values with where each came
@@ -31,6 +31,7 @@ time:
 tactics:
   controller: op           # path following: op = orthogonal projection (ch. 4.2.2)
                            #                 vv = virtual vehicle (ch. 4.2.3)
+                           #   nmpc-op / nmpc-vv = the NMPC of ch. 5 (Ipopt), op / vv fallback
   path_gain: 2.5           # k [1/m] of (4.11) (op), k1 of (4.22) (vv)
   # More keys, shown with their defaults (services/tactics/tactics_config.hpp):
   #   rotation_gains: [4.15, 0.2]   rotation PD k1 [1/s], k2 [s] (4.25); k2 > 0.0515 (ch. 4.3).
@@ -44,6 +45,31 @@ tactics:
   #                             dynamic: theta_d led by the path curvature (4.29)
   #   orientation_angle: 0.0    [rad]
   #   base: field_player        field_player (L_w 0.195 m) | goalkeeper (L_w 0.21 m)
+  # NMPC (controller nmpc-op | nmpc-vv; thesis parameters of ch. 5.6):
+  #   nmpc_horizon: 3           N = T_p/tau = T_c/tau, 1 .. 20
+  #   nmpc_tau: 0.2             prediction sampling time tau [s]
+  #   nmpc_delay: 0.04          delay compensation tau^c [s] (ch. 5.5.3; the thesis' 0.25 s was
+  #                             its solver's delay, tactics.hpp kDefaultNmpcDelay)
+  #   nmpc_time_cap: 0.015      longest solve [s]; slower: the op/vv command is sent (counted)
+  #   nmpc_hessian: exact       exact | lbfgs (Ipopt's Hessian)
+  #   nmpc_stats_file: FILE     solve statistics as JSON at exit (omni-experiment reads it)
+  # Play mode (services/tactics/play): referee/state + team/mates + world/model -> drive, intent.
+  #   mode: path                path = follow the path above | play = play the game
+  #   goalkeeper_id: 1          the team's goalkeeper robot, 0: none (e.g. a 1 v 0 match)
+  #   max_speed: 1.8            go-to speed cap [m/s]
+  #   dribble_speed: 1.0        v_d of point E while dribbling [m/s] (ch. 7.5.4)
+  #   dribble_gain: 0.2         k_theta of (7.22): theta_d = theta_P + k_theta c v^2 (ch. 7.4)
+  #   ball_distance: 0.29       L of point E: robot centre to the held ball's centre [m]
+  #   approach_distance: 0.6    approach point behind the ball [m]
+  #   shoot_range: 5.0          shoot from at most this far from the goal [m]
+  #   shoot_strength: 110       kick strengths 1..128 (field_sim: 10 m/s at 128)
+  #   pass_strength_max: 80
+  #   clear_strength: 80        the goalkeeper's clearance
+  #   set_piece_distance: 3.3   distance from the ball at opponent set pieces (rule: 3 m)
+  #   drop_ball_distance: 1.2   distance from the ball at a drop ball (rule: 1 m)
+  #   restart_wait: 7.0         opponent restart: keep the distance at most this long [s]
+  #   role_margin: 0.5          a role change must save this much [m] ...
+  #   role_hold: 0.5            ... for this long [s]
 
 # --- robot_server: the TMC200 motor board (serial protocol, odometry, kicker, watchdog) ----
 

@@ -34,6 +34,8 @@ Tactics::Tactics(TacticsParams params, frame::HealthStats& health)
   if (params_.intent_period_ns < 0) {
     throw std::invalid_argument("Tactics: intent period must be >= 0");
   }
+  // Ipopt is set up here, before any world model: the first answers must be quick (below).
+  if (params_.nmpc) nmpc_.emplace(params_.path, core::Pose2{}, *params_.nmpc, params_.follower);
 }
 
 std::optional<std::string> Tactics::check(const msg::WorldModel& w) const {
@@ -86,6 +88,23 @@ Eigen::Vector3d Tactics::holdOrientation(const core::Pose2& pose, double measure
   return {0.0, 0.0, pd.omega};
 }
 
+void Tactics::countNmpc(const core::NmpcFollowerOutput& o) {
+  if (o.status == core::NmpcStatus::kSkipped) {
+    health_.count(kNmpcSkipped);
+    return;
+  }
+  health_.count(kNmpcSolves);
+  if (o.fallback) {
+    health_.count(kNmpcFallbacks);
+    health_.count(o.status == core::NmpcStatus::kTimeOut ? kNmpcTimeouts : kNmpcFailures);
+  }
+  const auto us = static_cast<std::uint64_t>(std::max(0.0, o.solve_ms * 1e3));
+  if (us > solve_max_us_) {
+    health_.count(kNmpcSolveMaxUs, us - solve_max_us_);
+    solve_max_us_ = us;
+  }
+}
+
 TacticsOutput Tactics::step(const msg::WorldModel& world) {
   TacticsOutput out;
   if (auto problem = check(world)) {
@@ -97,22 +116,36 @@ TacticsOutput Tactics::step(const msg::WorldModel& world) {
   const core::Pose2 pose{p.x(), p.y(), p.theta()};
   double measured_omega = 0.0;
   double step_s = 0.0;
+  bool solve = started_;  // the NMPC solves unless this is the first model or after a gap
   if (started_) {
     const double dt = static_cast<double>(world.stamp_ns() - last_stamp_ns_) / 1e9;
+    solve = dt <= kNmpcCatchUpGapS;
     measured_omega = core::angleDiff(pose.theta, last_pose_.theta) / dt;
     step_s = std::min(dt, kMaxStepS);
   } else {
     follower_.reset(params_.path, pose);
+    if (nmpc_) nmpc_->reset(params_.path, pose);
     started_ = true;
   }
   last_stamp_ns_ = world.stamp_ns();
   last_pose_ = pose;
 
-  const core::PathFollowerOutput follow = follower_.step(pose, measured_omega, step_s);
+  core::PathFollowerOutput follow;
+  Eigen::Vector3d path_command;
+  if (nmpc_) {
+    const core::NmpcFollowerOutput o = nmpc_->step(pose, measured_omega, step_s, solve);
+    follow = o.nonlinear;
+    follow.s = o.s;
+    path_command = o.command;
+    countNmpc(o);
+  } else {
+    follow = follower_.step(pose, measured_omega, step_s);
+    path_command = follow.command;
+  }
   if (!arrived_ && reachedEnd(pose, follow.s)) arrived_ = true;
   Eigen::Vector3d command =
       arrived_ ? holdOrientation(pose, measured_omega, follow.orientation_reference.angle)
-               : follow.command;
+               : path_command;
   const Eigen::Vector3d wheels = core::inverseKinematicsRobot(params_.geometry, command);
   if (!command.allFinite() ||
       !core::wheelsWithinLimit(wheels, params_.geometry.max_wheel_speed, kWheelTolerance)) {

@@ -32,7 +32,22 @@
 //   stays there; a closed path never ends.
 // - team/intent: role NONE, intention MOVE, target = the follower's reference point on the
 //   path (Q or the virtual vehicle), at most every intent_period of stamp time (10 Hz).
-// Time is the world models' stamps throughout; the class reads no clock.
+// - NMPC (params.nmpc set; tactics.controller nmpc-op | nmpc-vv): core's NmpcFollower, built
+//   at the first valid model's pose, replaces the PathFollower: delay compensation τ^c, one
+//   Ipopt solve per model, and the PathFollower's command whenever the solve fails or runs out
+//   of time. Its counters go into health (kNmpc*); the reference point and the desired
+//   orientation of the end of an open path are the NmpcFollower's and its shadow fallback's.
+//   The first world model, and any that comes more than kNmpcCatchUpGapS after the previous
+//   one, is answered by the fallback at once, without a solve (kNmpcSkipped). In lockstep the
+//   simulation waits for tactics only while its commands are fresh: before the first one, and
+//   whenever one came more than robot_server's 100 ms late (a preempted process), robot_server
+//   cycles zero wheels on every tick and the simulation runs ahead; answers that each take a
+//   solve then stay late and are all dropped (measured: the robot never started, or stopped).
+//   A gap in the models is the sign; one quick answer is in time and re-engages the lockstep.
+//   In realtime a gap is a missed frame, and one cycle of the nonlinear law is harmless. Ipopt
+//   is set up in the constructor for the same reason.
+// Time is the world models' stamps throughout; the class reads no clock (the NMPC measures
+// its own solve time with the steady clock, for statistics and its time cap only).
 
 #include <cstdint>
 #include <memory>
@@ -42,6 +57,8 @@
 
 #include "core/control/path_follower.hpp"
 #include "core/control/rotation_pd.hpp"
+#include "core/nmpc/nmpc_follower.hpp"
+#include "core/nmpc/nmpc_params.hpp"
 #include "core/kinematics/three_wheel.hpp"
 #include "core/paths/path.hpp"
 #include "frame/health_stats.hpp"
@@ -52,6 +69,21 @@
 namespace omni::tactics {
 
 inline constexpr std::string_view kUnsafeCommands = "unsafe_commands";
+/// NMPC counters (tactics.controller nmpc-op | nmpc-vv): solves, solves that did not succeed
+/// (the nonlinear controller's command was sent), and of those the ones cut by the time cap
+/// and the ones Ipopt failed; the slowest solve so far [µs] (a counter raised to each new
+/// maximum, so its value is the maximum).
+inline constexpr std::string_view kNmpcSolves = "nmpc_solves";
+inline constexpr std::string_view kNmpcFallbacks = "nmpc_fallbacks";
+inline constexpr std::string_view kNmpcTimeouts = "nmpc_timeouts";
+inline constexpr std::string_view kNmpcFailures = "nmpc_failures";
+inline constexpr std::string_view kNmpcSolveMaxUs = "nmpc_solve_max_us";
+/// World models answered by the fallback without a solve (the first one, and any after a gap
+/// longer than kNmpcCatchUpGapS).
+inline constexpr std::string_view kNmpcSkipped = "nmpc_skipped";
+/// A world model more than this after the previous one [s] (1.5 cycles: at least one model was
+/// missed) is answered without a solve; see the NMPC notes above.
+inline constexpr double kNmpcCatchUpGapS = 0.03;
 /// Longest step the virtual vehicle advances by at once [s] (five 20 ms cycles).
 inline constexpr double kMaxStepS = 0.1;
 /// Slack of the final wheel-limit guard [m/s] (floating-point rounding of the allocation).
@@ -70,6 +102,16 @@ inline constexpr double kEndTolerance = 1e-6;
 inline constexpr double kDefaultRotationK1 = 4.15;
 inline constexpr double kDefaultRotationK2 = 0.2;
 
+/// Delay compensation τ^c of the NMPC in this stack [s]. Ch. 5.5.3 predicts the state over
+/// the largest delay between measurement and actuation; the thesis' 0.25 s was its solver's
+/// (35–108 ms average, up to 650 ms). Here the solve is capped at 15 ms, inside the cycle, and
+/// what remains is the chain's: the pose is one cycle old (odometry answered with the previous
+/// command) and the command acts from the next board cycle on, two cycles in all. Predicting
+/// 0.25 s ahead with the last command overshoots the eight's 0.1 m tips and the projection of
+/// the predicted state jumps to the wrong side (measured on core's kinematic model: 1.46 m
+/// distance error with 0.25 s, 0.11 m with 0.04 s). --set tactics.nmpc_delay=0.25 restores it.
+inline constexpr double kDefaultNmpcDelay = 0.04;
+
 /// Core's PathFollower defaults (the thesis' ch. 4.4 values) with the rotation gains above.
 inline core::PathFollowerParams defaultFollowerParams() {
   core::PathFollowerParams p;
@@ -84,6 +126,8 @@ struct TacticsParams {
   std::shared_ptr<const core::Path> path;
   core::RobotGeometry geometry = core::RobotGeometry::fieldPlayer();
   core::PathFollowerParams follower = defaultFollowerParams();
+  /// Set: the NMPC of ch. 5 (NmpcFollower) drives, with `follower` as its fallback.
+  std::optional<core::NmpcParams> nmpc;
   std::int64_t intent_period_ns = 100'000'000;  ///< ≥ 0
 };
 
@@ -103,16 +147,21 @@ class Tactics {
 
   /// Whether the robot has arrived at the end of an open path (and stands there).
   bool arrived() const { return arrived_; }
+  /// The NMPC follower (after the first valid world model, with params.nmpc), else null: its
+  /// solve-time statistics and counters.
+  const core::NmpcFollower* nmpc() const { return nmpc_ ? &*nmpc_ : nullptr; }
 
  private:
   std::optional<std::string> check(const msg::WorldModel& world) const;
   bool reachedEnd(const core::Pose2& pose, double s) const;
   Eigen::Vector3d holdOrientation(const core::Pose2& pose, double measured_omega,
                                   double desired) const;
+  void countNmpc(const core::NmpcFollowerOutput& o);
 
   TacticsParams params_;
   frame::HealthStats& health_;
   core::PathFollower follower_;
+  std::optional<core::NmpcFollower> nmpc_;
   core::RotationPd hold_;
   bool started_ = false;
   bool arrived_ = false;
@@ -120,6 +169,7 @@ class Tactics {
   core::Pose2 last_pose_{};
   std::uint32_t seq_ = 0;
   std::optional<std::int64_t> last_intent_ns_;
+  std::uint64_t solve_max_us_ = 0;
 };
 
 }  // namespace omni::tactics

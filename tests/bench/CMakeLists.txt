@@ -21,3 +21,8 @@ if(TARGET omni_experiment_logic AND TARGET field_sim)
   set_target_properties(bench_lockstep_speed PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
   omni_warnings(bench_lockstep_speed)
 endif()
+
+# NMPC solve times (thesis ch. 5.6), with and without a getrusage override (fast_getrusage.cpp,
+# linked into this program only) that measures what Ipopt 3.11's internal timers cost.
+omni_bench(bench_core_nmpc SOURCES bench_core_nmpc.cpp fast_getrusage.cpp
+           LIBS omni_core_nmpc omni_core_kinematics)

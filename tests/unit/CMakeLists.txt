@@ -1,4 +1,4 @@
-foreach(dir geometry kinematics paths control filters dribbling planning)
+foreach(dir geometry kinematics paths control filters dribbling planning nmpc)
   add_subdirectory(core/${dir})
 endforeach()
 foreach(dir eval tools frame field_sim tmc200 robot_server comm_server image_server image_processor

@@ -1,6 +1,6 @@
-add_library(omni_experiment_logic STATIC path_scorer.cpp stack_launcher.cpp)
+add_library(omni_experiment_logic STATIC path_scorer.cpp)
 target_include_directories(omni_experiment_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(omni_experiment_logic PUBLIC omni_core_control omni_core_paths omni_eval omni_process)
+target_link_libraries(omni_experiment_logic PUBLIC omni_core_control omni_core_paths omni_eval omni_launch)
 omni_warnings(omni_experiment_logic)
 
 add_executable(omni-experiment main.cpp)

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -62,6 +63,15 @@ int runPathFollowing(const PathFollowingArgs& a) {
   robot.overrides = {"tactics.path=" + (a.path.ends_with(".csv") ? std::string("file") : a.path),
                      "tactics.controller=" + a.controller, "tactics.orientation=" + a.orientation,
                      "tactics.speed=" + std::to_string(a.speed)};
+  // The NMPC's solve statistics come back through a file tactics writes at exit.
+  const bool nmpc = a.controller.starts_with("nmpc-");
+  const std::filesystem::path stats_file =
+      std::filesystem::absolute(a.log_dir) / ("nmpc_stats_" + std::to_string(offset) + ".json");
+  if (nmpc) {
+    std::filesystem::create_directories(a.log_dir);
+    std::filesystem::remove(stats_file);
+    robot.overrides.push_back("tactics.nmpc_stats_file=" + stats_file.string());
+  }
   if (a.path.ends_with(".csv")) robot.overrides.push_back("tactics.path_file=" + a.path);
   robot.overrides.insert(robot.overrides.end(), a.robot_sets.begin(), a.robot_sets.end());
   launch.robots = {robot};
@@ -125,6 +135,8 @@ int runPathFollowing(const PathFollowingArgs& a) {
   }
   if (a.progress) std::cerr << '\n';
   const double wall = std::chrono::duration<double>(WallClock::now() - wall_start).count();
+  // Stop the stack now (tactics writes its NMPC statistics on a clean exit).
+  if (nmpc) stack.group().stopAll(std::chrono::seconds(5));
 
   nlohmann::ordered_json out;
   out["tool"] = "omni-experiment";
@@ -143,6 +155,27 @@ int runPathFollowing(const PathFollowingArgs& a) {
   out["cycle_ms_p99"] = c.p99;
   out["cycle_ms_max"] = c.max;
   out["lockstep_timeouts"] = timeouts;
+  // NMPC solve times [ms] and solves that fell back to the ch. 4 controller; null for the
+  // ch. 4 controllers, which solve nothing (their per-cycle cost is in cycle_ms_*).
+  out["solve_ms_median"] = nullptr;
+  out["solve_ms_p99"] = nullptr;
+  out["solve_ms_max"] = nullptr;
+  out["fallbacks"] = nullptr;
+  if (nmpc) {
+    std::ifstream in(stats_file);
+    nlohmann::json stats;
+    if (in && (in >> stats) && stats.is_object()) {
+      for (const char* key : {"solve_ms_median", "solve_ms_p99", "solve_ms_max", "fallbacks"}) {
+        out[key] = stats.value(key, nlohmann::json());
+      }
+      out["nmpc_solves"] = stats.value("solves", nlohmann::json());
+      out["nmpc_timeouts"] = stats.value("timeouts", nlohmann::json());
+      out["nmpc_failures"] = stats.value("failures", nlohmann::json());
+      out["nmpc_skipped"] = stats.value("skipped", nlohmann::json());
+    } else if (failure.empty()) {
+      failure = "no NMPC statistics from tactics (" + stats_file.string() + ")";
+    }
+  }
   out["startup_s"] = first_tick_wall;
   out["sim_speed"] = wall - first_tick_wall > 0 ? sim_time / (wall - first_tick_wall) : 0.0;
   if (!failure.empty()) out["error"] = failure;
@@ -159,7 +192,8 @@ int main(int argc, char** argv) {
   omni::PathFollowingArgs pf;
   CLI::App* sub = app.add_subcommand(
       "path-following", "thesis ch. 4.4: field_sim + one robot stack in lockstep; one JSON line");
-  sub->add_option("--controller", pf.controller, "op | vv")->check(CLI::IsMember({"op", "vv"}))->capture_default_str();
+  sub->add_option("--controller", pf.controller, "op | vv (ch. 4) | nmpc-op | nmpc-vv (ch. 5)")
+      ->check(CLI::IsMember({"op", "vv", "nmpc-op", "nmpc-vv"}))->capture_default_str();
   sub->add_option("--orientation", pf.orientation, "constant | dynamic (4.29)")
       ->check(CLI::IsMember({"constant", "dynamic"}))->capture_default_str();
   sub->add_option("--path", pf.path, "eight | eight-dribbling | sinusoid | circle | line | FILE.csv")->capture_default_str();
