@@ -1,6 +1,7 @@
 #include "frame/health_stats.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <stdexcept>
 
@@ -71,6 +72,14 @@ void HealthStats::count(std::string_view name, std::uint64_t n) {
   it->second += n;
 }
 
+void HealthStats::setValue(std::string_view name, double value) {
+  if (!std::isfinite(value)) return;
+  const std::lock_guard lock(mutex_);
+  auto it = values_.find(name);
+  if (it == values_.end()) it = values_.emplace(std::string(name), 0.0).first;
+  it->second = value;
+}
+
 void HealthStats::reportError(std::int64_t time_ns, std::string message) {
   const std::lock_guard lock(mutex_);
   ++error_count_;
@@ -86,6 +95,7 @@ HealthSnapshot HealthStats::snapshot(std::int64_t now_ns) const {
   s.total_cycles = cycles_.total();
   s.cycle_budget_ns = budget_ns_;
   s.counters = counters_;
+  s.values = values_;
   s.error_count = error_count_;
   s.last_error = last_error_;
   return s;

@@ -71,6 +71,7 @@ struct HealthSnapshot {
   std::uint64_t total_cycles = 0;
   std::int64_t cycle_budget_ns = 0;
   std::map<std::string, std::uint64_t, std::less<>> counters;  ///< since the process started
+  std::map<std::string, double, std::less<>> values;  ///< latest figure per name (setValue)
   std::uint64_t error_count = 0;
   std::optional<ErrorRecord> last_error;
 
@@ -92,6 +93,8 @@ class HealthStats {
   void recordCycle(std::int64_t duration_ns);
   /// Adds `n` to the counter `name` (created at 0).
   void count(std::string_view name, std::uint64_t n = 1);
+  /// Sets the figure `name` (e.g. a solve-time percentile); a non-finite value is ignored.
+  void setValue(std::string_view name, double value);
   /// Remembers `message` as the last error, at `time_ns`, and counts it.
   void reportError(std::int64_t time_ns, std::string message);
   /// The current figures, stamped `now_ns`.
@@ -105,6 +108,7 @@ class HealthStats {
   mutable std::mutex mutex_;
   CycleWindow cycles_;
   std::map<std::string, std::uint64_t, std::less<>> counters_;
+  std::map<std::string, double, std::less<>> values_;
   std::uint64_t error_count_ = 0;
   std::optional<ErrorRecord> last_error_;
 };

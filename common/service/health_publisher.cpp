@@ -19,6 +19,18 @@ msg::Health toHealthMessage(const frame::HealthSnapshot& snapshot, int team, int
   m.dropped_messages(snapshot.counter(frame::kDroppedMessages));
   m.invalid_messages(snapshot.counter(frame::kInvalidMessages));
   if (snapshot.last_error) m.last_error(snapshot.last_error->message);
+  for (const auto& [name, value] : snapshot.counters) {
+    msg::HealthCounter c;
+    c.name(name);
+    c.value(value);
+    m.counters().push_back(c);
+  }
+  for (const auto& [name, value] : snapshot.values) {
+    msg::HealthValue v;
+    v.name(name);
+    v.value(value);
+    m.values().push_back(v);
+  }
   return m;
 }
 

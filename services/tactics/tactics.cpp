@@ -98,6 +98,12 @@ void Tactics::countNmpc(const core::NmpcFollowerOutput& o) {
     health_.count(kNmpcFallbacks);
     health_.count(o.status == core::NmpcStatus::kTimeOut ? kNmpcTimeouts : kNmpcFailures);
   }
+  const core::SolveTimeStats& times = nmpc_->solveTimes();
+  if (times.count() % kNmpcFigureEvery == 1) {
+    health_.setValue(kNmpcSolveMsMedian, times.median());
+    health_.setValue(kNmpcSolveMsP99, times.p99());
+    health_.setValue(kNmpcSolveMsMax, times.max());
+  }
   const auto us = static_cast<std::uint64_t>(std::max(0.0, o.solve_ms * 1e3));
   if (us > solve_max_us_) {
     health_.count(kNmpcSolveMaxUs, us - solve_max_us_);

@@ -81,6 +81,12 @@ inline constexpr std::string_view kNmpcSolveMaxUs = "nmpc_solve_max_us";
 /// World models answered by the fallback without a solve (the first one, and any after a gap
 /// longer than kNmpcCatchUpGapS).
 inline constexpr std::string_view kNmpcSkipped = "nmpc_skipped";
+/// Health figures (HealthStats::setValue) of the solve times so far [ms], refreshed every
+/// kNmpcFigureEvery solves (a quantile walks core's whole histogram).
+inline constexpr std::string_view kNmpcSolveMsMedian = "nmpc_solve_ms_median";
+inline constexpr std::string_view kNmpcSolveMsP99 = "nmpc_solve_ms_p99";
+inline constexpr std::string_view kNmpcSolveMsMax = "nmpc_solve_ms_max";
+inline constexpr std::uint64_t kNmpcFigureEvery = 50;
 /// A world model more than this after the previous one [s] (1.5 cycles: at least one model was
 /// missed) is answered without a solve; see the NMPC notes above.
 inline constexpr double kNmpcCatchUpGapS = 0.03;

@@ -2,7 +2,7 @@ foreach(dir geometry kinematics paths control filters dribbling planning nmpc)
   add_subdirectory(core/${dir})
 endforeach()
 foreach(dir eval tools frame field_sim tmc200 robot_server comm_server image_server image_processor
-            environment_model tactics config)
+            environment_model tactics config service)
   add_subdirectory(${dir})
 endforeach()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/arbiter/CMakeLists.txt")

@@ -134,9 +134,11 @@ OMNI_JSON_BEGIN(DriveCommand)
 OMNI_JSON_END
 
 OMNI_JSON_BEGIN(CycleTimeStats) F(cycles) F(mean_ns) F(p99_ns) F(max_ns) OMNI_JSON_END
+OMNI_JSON_BEGIN(HealthCounter) F(name) F(value) OMNI_JSON_END
+OMNI_JSON_BEGIN(HealthValue) F(name) F(value) OMNI_JSON_END
 OMNI_JSON_BEGIN(Health)
   F(team) F(robot) F(process) F(stamp_ns) F(cycle_time) F(dropped_messages) F(invalid_messages)
-  F(last_error)
+  F(last_error) F(counters) F(values)
 OMNI_JSON_END
 
 OMNI_JSON_BEGIN(Odometry)

@@ -200,6 +200,14 @@ void fill(msg::Health& m, SampleRng& rng) {
   m.dropped_messages(static_cast<std::uint64_t>(rng.integer(1, 1000)));
   m.invalid_messages(static_cast<std::uint64_t>(rng.integer(1, 1000)));
   m.last_error("serial timeout " + std::to_string(rng.integer(1, 99)));
+  msg::HealthCounter c;
+  c.name("nmpc_fallbacks");
+  c.value(static_cast<std::uint64_t>(rng.integer(1, 1000)));
+  m.counters().push_back(c);
+  msg::HealthValue v;
+  v.name("nmpc_solve_ms_p99");
+  v.value(rng.real(0.5, 9.0));
+  m.values().push_back(v);
 }
 
 void fill(msg::SimSensing& m, SampleRng& rng) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <thread>
 #include <vector>
@@ -123,6 +124,17 @@ TEST(HealthStats, SnapshotCarriesCyclesCountersAndTheLastError) {
   ASSERT_TRUE(s.last_error.has_value());
   EXPECT_EQ(s.last_error->time_ns, 2'000 * kMs);
   EXPECT_EQ(s.last_error->message, "serial: timeout");
+}
+
+TEST(HealthStats, FiguresKeepTheLatestFiniteValue) {
+  HealthStats stats("tactics");
+  stats.setValue("nmpc_solve_ms_p99", 3.5);
+  stats.setValue("nmpc_solve_ms_p99", 2.25);
+  stats.setValue("nmpc_solve_ms_p99", std::numeric_limits<double>::quiet_NaN());
+  stats.setValue("other", std::numeric_limits<double>::infinity());
+  const HealthSnapshot s = stats.snapshot(0);
+  ASSERT_EQ(s.values.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.values.at("nmpc_solve_ms_p99"), 2.25);
 }
 
 TEST(HealthStats, NoErrorYet) {

@@ -86,6 +86,14 @@ LoopRun runEight(TacticsParams p, double seconds) {
   r.solves = s.counter(kNmpcSolves);
   r.fallbacks = s.counter(kNmpcFallbacks);
   EXPECT_EQ(s.counter(kUnsafeCommands), 0u);
+  // The solve-time figures health carries: refreshed every kNmpcFigureEvery solves.
+  for (std::string_view key : {kNmpcSolveMsMedian, kNmpcSolveMsP99, kNmpcSolveMsMax}) {
+    EXPECT_EQ(s.values.count(key), 1u) << key;
+  }
+  if (s.values.count(kNmpcSolveMsMax) == 1 && s.values.count(kNmpcSolveMsMedian) == 1) {
+    EXPECT_GT(s.values.find(kNmpcSolveMsMedian)->second, 0.0);
+    EXPECT_LE(s.values.find(kNmpcSolveMsMedian)->second, s.values.find(kNmpcSolveMsMax)->second);
+  }
   return r;
 }
 
