@@ -75,6 +75,9 @@ EnvironmentModelResult EnvironmentModel::step(const msg::VisionFeatures& feature
     case BallUpdate::kRestarted:
       health_.count(kBallTrackRestarts);
       break;
+    case BallUpdate::kReset:
+      health_.count(kBallTrackResets);
+      break;
     case BallUpdate::kUpdated:
     case BallUpdate::kNoCandidate:
     case BallUpdate::kStale:

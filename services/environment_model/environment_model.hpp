@@ -9,7 +9,8 @@
 //   candidates are transformed from the robot frame with the pose at the frame's stamp.
 //   H∞ existence-condition violations are counted in health as "hinf_condition_violations"
 //   (one per axis filter and update, as the filters count them); frames whose candidates were
-//   all outside the gate as "ball_gated_out", re-acquired tracks as "ball_track_restarts".
+//   all outside the gate as "ball_gated_out", re-acquired tracks as "ball_track_restarts",
+//   tracks reset because the filter diverged (ball_model.hpp) as "ball_track_resets".
 // - Obstacles: the frame's obstacle candidates in the world frame, no tracking: the
 //   candidate is the obstacle's point nearest to the robot, so the estimate's centre lies
 //   radius = width / 2 further along the line of sight; velocity 0, the candidate's
@@ -57,6 +58,7 @@ inline constexpr std::string_view kHinfConditionViolations = "hinf_condition_vio
 inline constexpr std::string_view kOdometryLost = "odometry_lost";
 inline constexpr std::string_view kBallGatedOut = "ball_gated_out";
 inline constexpr std::string_view kBallTrackRestarts = "ball_track_restarts";
+inline constexpr std::string_view kBallTrackResets = "ball_track_resets";
 
 /// Plausibility bounds of an odometry increment (the robots reach about 2.2 m/s and
 /// 1.9 m/s / 0.195 m ≈ 9.7 rad/s; the bounds leave a wide margin for noise).

@@ -29,6 +29,15 @@ void declareConfig(frame::ConfigSchema& s) {
            "candidates farther from an established track's prediction are ignored [m]")
       .range(0.05, 20.0)
       .defaults(1.0);
+  s.numbers("environment_model.field_bounds",
+            "half length and half width of the area within the walls [m]: ball estimates stay "
+            "inside, candidates beyond it by more than 1 m are ignored")
+      .length(2)
+      .range(0.5, 100.0)
+      .defaults(std::vector<double>{10.0, 7.0});
+  s.number("environment_model.ball_max_speed", "published ball speed limit [m/s]")
+      .range(1.0, 50.0)
+      .defaults(12.0);
   s.integer("environment_model.max_obstacles", "obstacles reported at most")
       .range(0, 64)
       .defaults(10);
@@ -53,6 +62,9 @@ EnvironmentModelParams paramsFromConfig(const frame::Config& config,
   }
   p.ball.timeout_s = c.get<double>("ball_timeout");
   p.ball.gate_m = c.get<double>("ball_gate");
+  const auto bounds = c.get<std::vector<double>>("field_bounds");
+  p.ball.bounds = {bounds[0], bounds[1]};
+  p.ball.max_speed = c.get<double>("ball_max_speed");
   p.max_obstacles = static_cast<std::size_t>(c.get<int>("max_obstacles"));
   return p;
 }

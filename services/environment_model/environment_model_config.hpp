@@ -17,6 +17,13 @@
 //                                         invalid; its confidence decays linearly until then
 //   environment_model.ball_gate           [m], default 1: candidates farther from the
 //                                         prediction of an established track are ignored
+//   environment_model.field_bounds        [half length, half width] [m], default [10, 7] (MSL:
+//                                         18 × 12 m, walls 1 m out): the ball estimate stays
+//                                         within |x|, |y| ≤ these; candidates more than 1 m
+//                                         beyond are ignored
+//   environment_model.ball_max_speed      [m/s], default 12: the published ball speed limit
+//                                         (kicks reach 10 m/s); a filter 1.5 times faster has
+//                                         diverged and is reset
 //   environment_model.max_obstacles       default 10: obstacles reported at most
 
 #include "environment_model/environment_model.hpp"

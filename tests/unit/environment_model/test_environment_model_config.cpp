@@ -51,6 +51,15 @@ TEST(EnvironmentModelConfig, DefaultsAndTheLaunchersStartPose) {
   EXPECT_DOUBLE_EQ(p.ball.timeout_s, 1.0);
   EXPECT_DOUBLE_EQ(p.ball.gate_m, 1.0);
   EXPECT_DOUBLE_EQ(p.odometry_noise.translation, 1e-3);
+  EXPECT_DOUBLE_EQ(p.ball.bounds.x(), 10.0);  // MSL: 18 x 12 m, walls 1 m out
+  EXPECT_DOUBLE_EQ(p.ball.bounds.y(), 7.0);
+  EXPECT_DOUBLE_EQ(p.ball.max_speed, 12.0);
+  const EnvironmentModelParams small = read(schema.defaults(
+      {{"robot", "3"}, {"environment_model.field_bounds", "[6.4, 4.4]"},
+       {"environment_model.ball_max_speed", "8"}}));
+  EXPECT_DOUBLE_EQ(small.ball.bounds.x(), 6.4);
+  EXPECT_DOUBLE_EQ(small.ball.bounds.y(), 4.4);
+  EXPECT_DOUBLE_EQ(small.ball.max_speed, 8.0);
   frame::HealthStats health("environment_model");
   EXPECT_NO_THROW(EnvironmentModel(p, health));
 }
@@ -62,7 +71,10 @@ TEST(EnvironmentModelConfig, BadValuesAreConfigErrors) {
            {"environment_model.ball_filter", "particle"},
            {"environment_model.ball_timeout", "0"},
            {"environment_model.odometry_noise", "[0.1, -1, 0]"},
-           {"environment_model.max_obstacles", "100"}}) {
+           {"environment_model.max_obstacles", "100"},
+           {"environment_model.field_bounds", "[10]"},
+           {"environment_model.field_bounds", "[0, 7]"},
+           {"environment_model.ball_max_speed", "0"}}) {
     EXPECT_THROW(schema.defaults({{"robot", "1"}, {key, value}}), frame::ConfigError) << key;
   }
 }
