@@ -51,17 +51,8 @@ std::string_view commandName(Command command) {
   return i < kNames.size() ? kNames[i] : std::string_view("?");
 }
 
-bool isTeamCommand(Command command) {
+bool namesRobot(Command command) {
   switch (command) {
-    case Command::Welcome:
-    case Command::Kickoff:
-    case Command::Freekick:
-    case Command::Goalkick:
-    case Command::Throwin:
-    case Command::Corner:
-    case Command::Penalty:
-    case Command::Goal:
-    case Command::Subgoal:
     case Command::Repair:
     case Command::RepairEnd:
     case Command::YellowCard:
@@ -75,18 +66,20 @@ bool isTeamCommand(Command command) {
   }
 }
 
-bool namesRobot(Command command) {
+bool isTeamCommand(Command command) {
   switch (command) {
-    case Command::Repair:
-    case Command::RepairEnd:
-    case Command::YellowCard:
-    case Command::DoubleYellow:
-    case Command::RedCard:
-    case Command::Substitution:
-    case Command::IsAlive:
+    case Command::Welcome:
+    case Command::Kickoff:
+    case Command::Freekick:
+    case Command::Goalkick:
+    case Command::Throwin:
+    case Command::Corner:
+    case Command::Penalty:
+    case Command::Goal:
+    case Command::Subgoal:
       return true;
     default:
-      return false;
+      return namesRobot(command);  // every command about one robot is addressed to its team
   }
 }
 

@@ -13,30 +13,14 @@
 #include "core/paths/path_factory.hpp"
 #include "robot_plant.hpp"
 #include "tactics/tactics.hpp"
+#include "tactics_test_support.hpp"
 
 namespace omni::tactics {
 namespace {
 
-constexpr std::int64_t kTick = 20'000'000;
+using test_support::kTick;
+using test_support::worldAt;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-msg::WorldModel worldAt(std::int64_t stamp_ns, const core::Pose2& pose, int team = 0,
-                        int robot = 5) {
-  msg::WorldModel w;
-  w.team(static_cast<std::uint8_t>(team));
-  w.robot(static_cast<std::uint8_t>(robot));
-  w.stamp_ns(stamp_ns);
-  msg::PoseWithCovariance p;
-  msg::Pose2D q;
-  q.x(pose.x);
-  q.y(pose.y);
-  q.theta(pose.theta);
-  p.pose(q);
-  p.covariance().fill(0.0);
-  w.pose(p);
-  w.ball().valid(false);
-  return w;
-}
 
 TacticsParams params(const std::string& path, core::TranslationMethod method,
                      core::OrientationMode orientation = core::OrientationMode::kConstant) {

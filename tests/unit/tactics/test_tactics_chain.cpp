@@ -12,11 +12,14 @@
 #include "environment_model/environment_model.hpp"
 #include "robot_plant.hpp"
 #include "tactics/tactics.hpp"
+#include "tactics_test_support.hpp"
 
 namespace omni::tactics {
 namespace {
 
-constexpr std::int64_t kTick = 20'000'000;
+using test_support::frameAt;
+using test_support::kTick;
+using test_support::odometryAt;
 
 struct ChainCase {
   core::TranslationMethod method;
@@ -47,12 +50,8 @@ TEST_P(Chain, FollowsTheEightWithOdometryOneCycleOldAndTheDefaultGains) {
   std::optional<double> hint;
   double max_distance = 0.0;
   double max_orientation = 0.0;
-  std::uint32_t odometry_seq = 0;
   for (std::int64_t k = 0; k < 1500; ++k) {  // 30 s
-    msg::VisionFeatures frame;
-    frame.robot(3);
-    frame.stamp_ns(k * kTick);
-    const auto world = model.step(frame).world;
+    const auto world = model.step(frameAt(3, k)).world;
     ASSERT_TRUE(world.has_value());
     const auto out = tactics.step(*world);
     ASSERT_TRUE(out.drive.has_value()) << k;
@@ -62,18 +61,7 @@ TEST_P(Chain, FollowsTheEightWithOdometryOneCycleOldAndTheDefaultGains) {
     ASSERT_TRUE(core::wheelsWithinLimit(wheels, geometry.max_wheel_speed, 1e-9)) << k;
 
     // The board answers drive k with the motion up to tick k (none before tick 0).
-    const core::Pose2 increment = before.inverse().compose(robot.pose());
-    msg::Odometry odometry;
-    odometry.robot(3);
-    odometry.seq(odometry_seq++);
-    odometry.stamp_ns(k * kTick);
-    odometry.interval_ns(k == 0 ? 0 : kTick);
-    msg::Pose2D d;
-    d.x(increment.x);
-    d.y(increment.y);
-    d.theta(increment.theta);
-    odometry.increment(d);
-    ASSERT_FALSE(model.step(odometry).rejected.has_value()) << k;
+    ASSERT_FALSE(model.step(odometryAt(3, k, before, robot.pose())).rejected.has_value()) << k;
 
     before = robot.pose();
     robot.drive(*out.drive);
@@ -124,22 +112,8 @@ int omegaReversals(double k1, double k2) {
   int reversals = 0;
   double last_omega = 0.0;
   for (std::int64_t k = 0; k < 500; ++k) {
-    msg::VisionFeatures frame;
-    frame.robot(3);
-    frame.stamp_ns(k * kTick);
-    const auto out = tactics.step(*model.step(frame).world);
-    const core::Pose2 increment = before.inverse().compose(robot.pose());
-    msg::Odometry odometry;
-    odometry.robot(3);
-    odometry.seq(static_cast<std::uint32_t>(k));
-    odometry.stamp_ns(k * kTick);
-    odometry.interval_ns(k == 0 ? 0 : kTick);
-    msg::Pose2D d;
-    d.x(increment.x);
-    d.y(increment.y);
-    d.theta(increment.theta);
-    odometry.increment(d);
-    model.step(odometry);
+    const auto out = tactics.step(*model.step(frameAt(3, k)).world);
+    model.step(odometryAt(3, k, before, robot.pose()));
     before = robot.pose();
     robot.drive(*out.drive);
     if (out.drive->omega() * last_omega < 0.0 && std::abs(out.drive->omega()) > 1.0) ++reversals;

@@ -11,22 +11,13 @@
 
 #include "frame/cli.hpp"
 #include "tactics/tactics_config.hpp"
+#include "tactics_test_support.hpp"
 
 namespace omni::tactics {
 namespace {
 
-frame::ServiceSpec spec() {
-  frame::ServiceSpec s("tactics", "test");
-  s.declare_config = declareConfig;
-  return s;
-}
-
-TacticsParams read(const std::vector<frame::ConfigOverride>& overrides) {
-  std::vector<frame::ConfigOverride> all{{"robot", "4"}};
-  all.insert(all.end(), overrides.begin(), overrides.end());
-  const frame::Config c = frame::serviceSchema(spec()).defaults(all);
-  return paramsFromConfig(c, frame::readFrameSettings(c, frame::ServiceScope::Robot));
-}
+using test_support::tacticsParams;
+using test_support::tacticsSpec;
 
 // A waypoint file in the test's temporary directory, removed afterwards.
 class CsvFile {
@@ -48,8 +39,8 @@ class CsvFile {
 };
 
 TEST(TacticsConfig, TheExampleConfigIsAcceptedAndReadAsDocumented) {
-  const frame::Config c =
-      frame::serviceSchema(spec()).load(std::string(OMNI_SOURCE_DIR) + "/deploy/config/robot.yaml");
+  const frame::Config c = frame::serviceSchema(tacticsSpec())
+                              .load(std::string(OMNI_SOURCE_DIR) + "/deploy/config/robot.yaml");
   const TacticsParams p =
       paramsFromConfig(c, frame::readFrameSettings(c, frame::ServiceScope::Robot));
   EXPECT_EQ(p.robot, 2);
@@ -62,7 +53,7 @@ TEST(TacticsConfig, TheExampleConfigIsAcceptedAndReadAsDocumented) {
 }
 
 TEST(TacticsConfig, DefaultsAreTheThesisExperiment) {
-  const TacticsParams p = read({});
+  const TacticsParams p = tacticsParams({});
   ASSERT_TRUE(p.path);
   EXPECT_TRUE(p.path->closed());  // the eight
   EXPECT_NEAR(p.path->at(0.0).position.norm(), 0.0, 1e-12);
@@ -84,13 +75,13 @@ TEST(TacticsConfig, DefaultsAreTheThesisExperiment) {
 }
 
 TEST(TacticsConfig, KeysMapOntoTheFollower) {
-  const TacticsParams p = read({{"tactics.path", "circle"},
-                                {"tactics.controller", "vv"},
-                                {"tactics.speed", "1.5"},
-                                {"tactics.path_gain", "3"},
-                                {"tactics.rotation_gains", "[2, 0.5]"},
-                                {"tactics.orientation", "dynamic"},
-                                {"tactics.base", "goalkeeper"}});
+  const TacticsParams p = tacticsParams({{"tactics.path", "circle"},
+                                         {"tactics.controller", "vv"},
+                                         {"tactics.speed", "1.5"},
+                                         {"tactics.path_gain", "3"},
+                                         {"tactics.rotation_gains", "[2, 0.5]"},
+                                         {"tactics.orientation", "dynamic"},
+                                         {"tactics.base", "goalkeeper"}});
   EXPECT_NEAR(p.path->length(), 2.0 * 3.141592653589793, 1e-9);
   EXPECT_EQ(p.follower.method, core::TranslationMethod::kVirtualVehicle);
   EXPECT_DOUBLE_EQ(p.follower.virtual_vehicle.desired_speed, 1.5);
@@ -99,32 +90,34 @@ TEST(TacticsConfig, KeysMapOntoTheFollower) {
   EXPECT_DOUBLE_EQ(p.follower.rotation.k2, 0.5);
   EXPECT_EQ(p.follower.orientation, core::OrientationMode::kCurvature);
   EXPECT_DOUBLE_EQ(p.geometry.wheel_distance, 0.21);
-  EXPECT_DOUBLE_EQ(read({{"tactics.orientation_angle", "1.2"}}).follower.constant_orientation, 1.2);
+  EXPECT_DOUBLE_EQ(
+      tacticsParams({{"tactics.orientation_angle", "1.2"}}).follower.constant_orientation, 1.2);
 }
 
 TEST(TacticsConfig, APathFileIsReadAsAPolyline) {
   const CsvFile csv("x,y\n0,0\n1,0\n1,1\n");
-  const TacticsParams open = read({{"tactics.path_file", csv.path()}});
+  const TacticsParams open = tacticsParams({{"tactics.path_file", csv.path()}});
   EXPECT_FALSE(open.path->closed());
   EXPECT_NEAR((open.path->at(0.0).position - core::Vec2(0, 0)).norm(), 0.0, 1e-9);
   EXPECT_NEAR((open.path->at(open.path->length()).position - core::Vec2(1, 1)).norm(), 0.0, 1e-9);
   const TacticsParams closed =
-      read({{"tactics.path_file", csv.path()}, {"tactics.path_closed", "true"}});
+      tacticsParams({{"tactics.path_file", csv.path()}, {"tactics.path_closed", "true"}});
   EXPECT_TRUE(closed.path->closed());
 }
 
 TEST(TacticsConfig, PathFileProblemsAreConfigErrors) {
-  EXPECT_THROW(read({{"tactics.path_file", "/nonexistent/omni/path.csv"}}), frame::ConfigError);
+  EXPECT_THROW(tacticsParams({{"tactics.path_file", "/nonexistent/omni/path.csv"}}),
+               frame::ConfigError);
   const CsvFile bad("x,y\n0,0\n1,zero\n");
   try {
-    read({{"tactics.path_file", bad.path()}});
+    tacticsParams({{"tactics.path_file", bad.path()}});
     FAIL() << "no ConfigError";
   } catch (const frame::ConfigError& e) {
     EXPECT_EQ(e.key(), "tactics.path_file");
     EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
   }
   const CsvFile good("0,0\n2,0\n");
-  EXPECT_THROW(read({{"tactics.path_file", good.path()}, {"tactics.path", "line"}}),
+  EXPECT_THROW(tacticsParams({{"tactics.path_file", good.path()}, {"tactics.path", "line"}}),
                frame::ConfigError);
 }
 
@@ -137,7 +130,7 @@ TEST(TacticsConfig, BadValuesAreConfigErrors) {
            {"tactics.rotation_gains", "[0, 3]"},
            {"tactics.orientation", "free"},
            {"tactics.orientation_angle", "4"}}) {
-    EXPECT_THROW(read({{key, value}}), frame::ConfigError) << key << "=" << value;
+    EXPECT_THROW(tacticsParams({{key, value}}), frame::ConfigError) << key << "=" << value;
   }
 }
 

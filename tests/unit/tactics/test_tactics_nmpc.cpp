@@ -18,28 +18,17 @@
 #include "tactics/nmpc_stats.hpp"
 #include "tactics/tactics.hpp"
 #include "tactics/tactics_config.hpp"
+#include "tactics_test_support.hpp"
 
 namespace omni::tactics {
 namespace {
 
-constexpr std::int64_t kTick = 20'000'000;
-
-msg::WorldModel worldAt(std::int64_t stamp_ns, const core::Pose2& pose) {
-  msg::WorldModel w;
-  w.team(0);
-  w.robot(5);
-  w.stamp_ns(stamp_ns);
-  msg::PoseWithCovariance p;
-  msg::Pose2D q;
-  q.x(pose.x);
-  q.y(pose.y);
-  q.theta(pose.theta);
-  p.pose(q);
-  p.covariance().fill(0.0);
-  w.pose(p);
-  w.ball().valid(false);
-  return w;
-}
+using test_support::frameAt;
+using test_support::kTick;
+using test_support::odometryAt;
+using test_support::tacticsConfig;
+using test_support::tacticsParams;
+using test_support::worldAt;
 
 TacticsParams nmpcParams(bool vv) {
   TacticsParams p;
@@ -125,27 +114,13 @@ LoopRun runChain(TacticsParams tp, double seconds) {
   LoopRun r;
   const auto ticks = static_cast<std::int64_t>(seconds / 0.02);
   for (std::int64_t k = 0; k < ticks; ++k) {
-    msg::VisionFeatures frame;
-    frame.robot(5);
-    frame.stamp_ns(k * kTick);
-    const auto world = model.step(frame).world;
+    const auto world = model.step(frameAt(5, k)).world;
     EXPECT_TRUE(world.has_value());
     if (!world) break;
     const auto out = tactics.step(*world);
     EXPECT_TRUE(out.drive.has_value());
     if (!out.drive) break;
-    const core::Pose2 increment = before.inverse().compose(robot.pose());
-    msg::Odometry odometry;
-    odometry.robot(5);
-    odometry.seq(static_cast<std::uint32_t>(k));
-    odometry.stamp_ns(k * kTick);
-    odometry.interval_ns(k == 0 ? 0 : kTick);
-    msg::Pose2D d;
-    d.x(increment.x);
-    d.y(increment.y);
-    d.theta(increment.theta);
-    odometry.increment(d);
-    EXPECT_FALSE(model.step(odometry).rejected.has_value());
+    EXPECT_FALSE(model.step(odometryAt(5, k, before, robot.pose())).rejected.has_value());
     before = robot.pose();
     robot.drive(*out.drive);
     const core::PathProjection q = path->project(robot.pose().position(), hint);
@@ -219,23 +194,10 @@ TEST(TacticsNmpc, InvalidNmpcParametersAreRejected) {
   EXPECT_THROW(Tactics(std::move(p), health), std::invalid_argument);
 }
 
-frame::Config configWith(const std::vector<frame::ConfigOverride>& overrides) {
-  frame::ServiceSpec spec("tactics", "test");
-  spec.declare_config = declareConfig;
-  std::vector<frame::ConfigOverride> all{{"robot", "4"}};
-  all.insert(all.end(), overrides.begin(), overrides.end());
-  return frame::serviceSchema(spec).defaults(all);
-}
-
-TacticsParams read(const std::vector<frame::ConfigOverride>& overrides) {
-  const frame::Config c = configWith(overrides);
-  return paramsFromConfig(c, frame::readFrameSettings(c, frame::ServiceScope::Robot));
-}
-
 TEST(TacticsNmpcConfig, ControllerKeysSelectTheNmpcWithTheThesisParameters) {
-  EXPECT_FALSE(read({}).nmpc.has_value());
-  EXPECT_FALSE(read({{"tactics.controller", "vv"}}).nmpc.has_value());
-  const TacticsParams op = read({{"tactics.controller", "nmpc-op"}});
+  EXPECT_FALSE(tacticsParams({}).nmpc.has_value());
+  EXPECT_FALSE(tacticsParams({{"tactics.controller", "vv"}}).nmpc.has_value());
+  const TacticsParams op = tacticsParams({{"tactics.controller", "nmpc-op"}});
   ASSERT_TRUE(op.nmpc.has_value());
   EXPECT_EQ(op.nmpc->formulation, core::NmpcFormulation::kOrthogonalProjection);
   EXPECT_EQ(op.follower.method, core::TranslationMethod::kOrthogonalProjection);
@@ -247,13 +209,13 @@ TEST(TacticsNmpcConfig, ControllerKeysSelectTheNmpcWithTheThesisParameters) {
   EXPECT_DOUBLE_EQ(op.nmpc->delay, kDefaultNmpcDelay);
   EXPECT_DOUBLE_EQ(op.nmpc->max_cpu_time, 0.015);
   EXPECT_EQ(op.nmpc->hessian, core::NmpcHessian::kExact);
-  const TacticsParams vv = read({{"tactics.controller", "nmpc-vv"},
-                                 {"tactics.orientation", "dynamic"},
-                                 {"tactics.nmpc_horizon", "10"},
-                                 {"tactics.nmpc_tau", "0.06"},
-                                 {"tactics.nmpc_delay", "0.25"},
-                                 {"tactics.nmpc_hessian", "lbfgs"},
-                                 {"tactics.speed", "1.5"}});
+  const TacticsParams vv = tacticsParams({{"tactics.controller", "nmpc-vv"},
+                                          {"tactics.orientation", "dynamic"},
+                                          {"tactics.nmpc_horizon", "10"},
+                                          {"tactics.nmpc_tau", "0.06"},
+                                          {"tactics.nmpc_delay", "0.25"},
+                                          {"tactics.nmpc_hessian", "lbfgs"},
+                                          {"tactics.speed", "1.5"}});
   ASSERT_TRUE(vv.nmpc.has_value());
   EXPECT_EQ(vv.nmpc->formulation, core::NmpcFormulation::kVirtualVehicle);
   EXPECT_EQ(vv.follower.method, core::TranslationMethod::kVirtualVehicle);
@@ -265,16 +227,17 @@ TEST(TacticsNmpcConfig, ControllerKeysSelectTheNmpcWithTheThesisParameters) {
   EXPECT_DOUBLE_EQ(vv.nmpc->delay, 0.25);
   EXPECT_EQ(vv.nmpc->hessian, core::NmpcHessian::kLimitedMemory);
   EXPECT_DOUBLE_EQ(vv.nmpc->desired_speed, 1.5);
-  EXPECT_FALSE(nmpcStatsFileFromConfig(configWith({})).has_value());
-  EXPECT_EQ(*nmpcStatsFileFromConfig(configWith({{"tactics.nmpc_stats_file", "/tmp/x.json"}})),
-            "/tmp/x.json");
+  EXPECT_FALSE(nmpcStatsFileFromConfig(tacticsConfig("4", {})).has_value());
+  EXPECT_EQ(
+      *nmpcStatsFileFromConfig(tacticsConfig("4", {{"tactics.nmpc_stats_file", "/tmp/x.json"}})),
+      "/tmp/x.json");
 }
 
 TEST(TacticsNmpcConfig, OutOfRangeKeysAreConfigErrors) {
-  EXPECT_THROW(read({{"tactics.controller", "nmpc-xx"}}), frame::ConfigError);
-  EXPECT_THROW(read({{"tactics.controller", "nmpc-op"}, {"tactics.nmpc_horizon", "21"}}),
+  EXPECT_THROW(tacticsParams({{"tactics.controller", "nmpc-xx"}}), frame::ConfigError);
+  EXPECT_THROW(tacticsParams({{"tactics.controller", "nmpc-op"}, {"tactics.nmpc_horizon", "21"}}),
                frame::ConfigError);
-  EXPECT_THROW(read({{"tactics.controller", "nmpc-op"}, {"tactics.nmpc_time_cap", "0"}}),
+  EXPECT_THROW(tacticsParams({{"tactics.controller", "nmpc-op"}, {"tactics.nmpc_time_cap", "0"}}),
                frame::ConfigError);
 }
 

@@ -1,10 +1,11 @@
 #pragma once
-// Message builders and a closed loop for the play-mode tests.
+// Message builders and a closed loop for the play-mode tests, on ../tactics_test_support.hpp.
 
 #include <cstdint>
 #include <vector>
 
 #include "../robot_plant.hpp"
+#include "../tactics_test_support.hpp"
 #include "core/kinematics/three_wheel.hpp"
 #include "msg/referee.h"
 #include "msg/team_mate.h"
@@ -13,7 +14,8 @@
 
 namespace omni::tactics::play::testing {
 
-inline constexpr std::int64_t kTick = 20'000'000;
+using test_support::driveOf;
+using test_support::kTick;
 
 inline msg::Vec2 vec(double x, double y) {
   msg::Vec2 v;
@@ -29,26 +31,14 @@ struct Obstacle {
 inline msg::WorldModel world(std::int64_t stamp_ns, const core::Pose2& pose, int team, int robot,
                              const Vec2* ball = nullptr, const Vec2& ball_velocity = Vec2::Zero(),
                              const std::vector<Obstacle>& obstacles = {}) {
-  msg::WorldModel w;
-  w.team(static_cast<std::uint8_t>(team));
-  w.robot(static_cast<std::uint8_t>(robot));
-  w.stamp_ns(stamp_ns);
-  msg::PoseWithCovariance p;
-  msg::Pose2D q;
-  q.x(pose.x);
-  q.y(pose.y);
-  q.theta(pose.theta);
-  p.pose(q);
-  p.covariance().fill(0.0);
-  w.pose(p);
-  msg::BallEstimate b;
-  b.valid(ball != nullptr);
+  msg::WorldModel w = test_support::worldAt(stamp_ns, pose, team, robot);
   if (ball) {
+    msg::BallEstimate& b = w.ball();
+    b.valid(true);
     b.position(vec(ball->x(), ball->y()));
     b.velocity(vec(ball_velocity.x(), ball_velocity.y()));
     b.confidence(0.9);
   }
-  w.ball(b);
   for (const Obstacle& o : obstacles) {
     msg::ObstacleEstimate e;
     e.position(vec(o.x, o.y));

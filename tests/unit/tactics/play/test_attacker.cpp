@@ -35,10 +35,7 @@ struct Loop {
   BehaviourOutput act(const Situation& s, bool must_pass = false) {
     BehaviourOutput out = attacker.step(s, {.must_pass = must_pass}, navigator, motion);
     motion.commit(out.command);
-    msg::DriveCommand d;
-    d.vx(out.command.velocity.x());
-    d.vy(out.command.velocity.y());
-    d.omega(out.command.velocity.z());
+    const msg::DriveCommand d = testing::driveOf(out.command.velocity);
     EXPECT_TRUE(testing::withinWheelLimit(d, params.geometry));
     robot.drive(d);
     return out;

@@ -113,11 +113,7 @@ TEST(Goalkeeper, StaysOnItsLineInClosedLoopWhileTheBallMoves) {
     last = s.pose;
     const BehaviourOutput out = keeper.step(s, motion);
     motion.commit(out.command);
-    msg::DriveCommand d;
-    d.vx(out.command.velocity.x());
-    d.vy(out.command.velocity.y());
-    d.omega(out.command.velocity.z());
-    robot.drive(d);
+    robot.drive(testing::driveOf(out.command.velocity));
     EXPECT_LE(std::abs(core::angleDiff(robot.pose().theta, 0.0)), kMaxHeadingOffField + 0.1) << k;
     if (k > 100) {
       EXPECT_NEAR(robot.pose().x, -8.65, 0.15) << k;

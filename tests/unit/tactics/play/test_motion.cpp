@@ -35,11 +35,7 @@ TEST(Motion, GoToReachesThePoseOnTheRobotModel) {
     const MotionCommand c = m.goTo(pose, omega, {3.0, -2.0}, 1.5, p.max_speed, 0.02);
     ASSERT_TRUE(inLimit(c, p.geometry));
     m.commit(c);
-    msg::DriveCommand d;
-    d.vx(c.velocity.x());
-    d.vy(c.velocity.y());
-    d.omega(c.velocity.z());
-    robot.drive(d);
+    robot.drive(testing::driveOf(c.velocity));
   }
   EXPECT_NEAR(robot.pose().x, 3.0, 0.05);
   EXPECT_NEAR(robot.pose().y, -2.0, 0.05);
@@ -87,11 +83,7 @@ TEST(Motion, TheFieldFenceStopsTheRobotBeforeItIsFarOutside) {
   for (int k = 0; k < 300; ++k) {
     const MotionCommand c = m.goTo(robot.pose(), 0.0, {12.0, 9.0}, 0.0, p.max_speed, 0.02);
     m.commit(c);
-    msg::DriveCommand d;
-    d.vx(c.velocity.x());
-    d.vy(c.velocity.y());
-    d.omega(c.velocity.z());
-    robot.drive(d);
+    robot.drive(testing::driveOf(c.velocity));
     ASSERT_LT(robot.pose().x, 9.0 + 0.4) << k;
     ASSERT_LT(robot.pose().y, 6.0 + 0.4) << k;
   }

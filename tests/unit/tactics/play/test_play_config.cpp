@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../tactics_test_support.hpp"
 #include "frame/cli.hpp"
 #include "tactics/tactics_config.hpp"
 
@@ -10,11 +11,7 @@ namespace omni::tactics {
 namespace {
 
 frame::Config load(const std::vector<frame::ConfigOverride>& overrides) {
-  frame::ServiceSpec spec("tactics", "test");
-  spec.declare_config = declareConfig;
-  std::vector<frame::ConfigOverride> all{{"robot", "3"}};
-  all.insert(all.end(), overrides.begin(), overrides.end());
-  return frame::serviceSchema(spec).defaults(all);
+  return test_support::tacticsConfig("3", overrides);
 }
 
 TEST(PlayConfig, PathModeIsTheDefault) {
@@ -54,10 +51,9 @@ TEST(PlayConfig, OutOfRangePlayKeysAreConfigErrors) {
 }
 
 TEST(PlayConfig, TheExampleConfigIsAcceptedInPlayMode) {
-  frame::ServiceSpec spec("tactics", "test");
-  spec.declare_config = declareConfig;
-  const frame::Config c = frame::serviceSchema(spec).load(
-      std::string(OMNI_SOURCE_DIR) + "/deploy/config/robot.yaml", {{"tactics.mode", "play"}});
+  const frame::Config c = frame::serviceSchema(test_support::tacticsSpec())
+                              .load(std::string(OMNI_SOURCE_DIR) + "/deploy/config/robot.yaml",
+                                    {{"tactics.mode", "play"}});
   EXPECT_EQ(modeFromConfig(c), TacticsMode::kPlay);
   EXPECT_NO_THROW(playParamsFromConfig(c, frame::readFrameSettings(c, frame::ServiceScope::Robot)));
 }
