@@ -148,8 +148,16 @@ int run(frame::ServiceContext& ctx, const Options& options) {
     // before its reader matched would offset the robot's pose for good: in simulation the
     // robot does not move before the odometry has a reader (or the wait gives up).
     if (!odometry.waitForMatch(5s)) ctx.log->warn("robot/odometry has no reader after 5 s; driving anyway");
+    const auto wall_ns = [] {
+      return std::chrono::duration_cast<std::chrono::nanoseconds>(Steady::now().time_since_epoch()).count();
+    };
     while (!shutdown.requested()) {
-      if (!wakeup.waitFor(20ms)) {
+      auto wait = std::chrono::milliseconds(20);
+      if (const auto due = server.pollDeadline()) {
+        wait = std::clamp(std::chrono::ceil<std::chrono::milliseconds>(std::chrono::nanoseconds(*due - wall_ns())),
+                          std::chrono::milliseconds(0), wait);
+      }
+      if (!wakeup.waitFor(wait)) {
         publish(server.service(ctx.clock->now()));  // idle: the board's init, late answers
       }
       // Take both topics and handle them in time order, a tick before a command of its time.
@@ -167,13 +175,14 @@ int run(frame::ServiceContext& ctx, const Options& options) {
       for (const Event& e : events) {
         frame::CycleTimer timer(ctx.health);
         const auto out = std::holds_alternative<msg::SimTick>(e)
-                             ? server.onTick(std::get<msg::SimTick>(e))
+                             ? server.onTick(std::get<msg::SimTick>(e), wall_ns())
                              : server.onDriveCommand(std::get<msg::DriveCommand>(e), ctx.clock->now());
         // The clock follows the accepted messages forward; a valid command that arrives late
         // (older than the newest tick) is no time regression.
         if (out.accepted && time_of(e) >= ctx.clock->now()) ctx.clock->observe(time_of(e));
         publish(out);
       }
+      publish(server.poll(wall_ns()));  // a tick that waited its grace without a command
       rejected_log.flush(ctx.clock->now());
       board_log.flush(ctx.clock->now());
       health.maybePublish(ctx.clock->now());

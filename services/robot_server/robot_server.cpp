@@ -54,12 +54,13 @@ RobotServerOutput RobotServer::onDriveCommand(const msg::DriveCommand& cmd, std:
     return out;
   }
   newest_time_ = std::max(newest_time_.value_or(stamp), stamp);
+  idle_tick_.reset();  // this command's cycle answers the waiting tick
   RobotServerOutput out = cycle(stamp);
   out.accepted = true;
   return out;
 }
 
-RobotServerOutput RobotServer::onTick(const msg::SimTick& tick) {
+RobotServerOutput RobotServer::onTick(const msg::SimTick& tick, std::int64_t wall_ns) {
   const std::int64_t t = tick.sim_time_ns();
   if (t < 0) return reject(frame::kInvalidMessages, "sim/tick with negative time");
   if (!config_.lockstep) {
@@ -69,8 +70,28 @@ RobotServerOutput RobotServer::onTick(const msg::SimTick& tick) {
   }
   newest_time_ = std::max(newest_time_.value_or(t), t);
   RobotServerOutput out;
-  if (commandStale(t) && (!last_cycle_ || t > *last_cycle_)) out = cycle(t);
+  if (commandStale(t) && (!last_cycle_ || t > *last_cycle_)) {
+    if (config_.idle_answer_grace_ns <= 0) {
+      out = cycle(t);
+    } else if (!idle_tick_ || t > idle_tick_->time_ns) {
+      idle_tick_ = IdleTick{t, wall_ns};
+    }
+  }
   out.accepted = true;
+  return out;
+}
+
+std::optional<std::int64_t> RobotServer::pollDeadline() const {
+  if (!idle_tick_) return std::nullopt;
+  return idle_tick_->wall_ns + config_.idle_answer_grace_ns;
+}
+
+RobotServerOutput RobotServer::poll(std::int64_t wall_ns) {
+  RobotServerOutput out;
+  if (!idle_tick_ || wall_ns < *pollDeadline()) return out;
+  const std::int64_t t = idle_tick_->time_ns;
+  idle_tick_.reset();
+  if (commandStale(t) && (!last_cycle_ || t > *last_cycle_)) out = cycle(t);
   return out;
 }
 

@@ -10,7 +10,10 @@
 // - lockstep: message-driven. Each accepted command runs one cycle at now = its stamp. A
 //   sim/tick whose time is more than command_timeout after the last accepted command's stamp
 //   (or any tick before the first command) runs one cycle with zero wheels at now = the tick's
-//   time, at most one per tick time. A command older than the newest time seen minus the
+//   time, at most one per tick time — after idle_answer_grace of wall-clock time without a
+//   command (poll()), so that a tactics that is slow (starting up, a long solve) holds the
+//   simulation instead of the simulation racing ahead on zero answers until every command
+//   arrives after its deadline; a dead tactics costs the simulation that grace per tick. A command older than the newest time seen minus the
 //   timeout, or older than the previous command, is dropped (dropped_messages).
 // - realtime: onDriveCommand only stores the command (its receipt time starts the deadline);
 //   onTimer (the 50 Hz loop) runs the cycle with it, or with zeros once it is older than
@@ -54,6 +57,9 @@ struct RobotServerConfig {
   std::int64_t command_timeout_ns = 100'000'000;
   std::int64_t status_period_ns = 1'000'000'000;
   bool lockstep = false;
+  /// Lockstep: wall-clock wait of a tick without a fresh command before the zero answer; 0:
+  /// at once (onTick itself answers).
+  std::int64_t idle_answer_grace_ns = 0;
   DriveCommandLimits limits{};
 };
 
@@ -76,7 +82,12 @@ class RobotServer {
   /// deadline in realtime; lockstep uses the stamp).
   RobotServerOutput onDriveCommand(const msg::DriveCommand& cmd, std::int64_t now_ns);
   /// A received sim/tick (lockstep; ignored, apart from validation, in realtime).
-  RobotServerOutput onTick(const msg::SimTick& tick);
+  /// `wall_ns`: a steady clock's time at receipt, for the idle-answer grace.
+  RobotServerOutput onTick(const msg::SimTick& tick, std::int64_t wall_ns = 0);
+  /// Lockstep: answers a tick that waited idle_answer_grace without a command (zero wheels).
+  RobotServerOutput poll(std::int64_t wall_ns);
+  /// The wall-clock time at which poll() has something to do, if any.
+  std::optional<std::int64_t> pollDeadline() const;
   /// The realtime loop's cycle.
   RobotServerOutput onTimer(std::int64_t now_ns);
   /// Between cycles: the board's answers (odometry when feedback came), status when due.
@@ -108,6 +119,11 @@ class RobotServer {
   std::optional<std::int64_t> board_now_;     ///< the time of the last board call
   std::optional<std::int64_t> last_cycle_;    ///< the time of the last cycle
   std::optional<std::int64_t> last_status_;
+  struct IdleTick {
+    std::int64_t time_ns;   ///< the tick's simulated time
+    std::int64_t wall_ns;   ///< when it arrived
+  };
+  std::optional<IdleTick> idle_tick_;  ///< a stale tick waiting for a command or the grace
   Eigen::Vector3d last_wheels_ = Eigen::Vector3d::Zero();
   std::uint64_t cycles_ = 0;
   std::uint32_t odometry_seq_ = 0;

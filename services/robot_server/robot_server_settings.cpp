@@ -35,6 +35,11 @@ void declareRobotServerKeys(frame::ConfigSchema& s) {
             "lockstep: wall-clock bound [ms] on the wait for the board's answer to a cycle")
       .range(0, 1000)
       .defaults(50);
+  s.integer("robot_server.idle_answer_grace_ms",
+            "lockstep: wall-clock wait [ms] of a tick without a fresh command before the robot "
+            "server answers it with zero wheels (0: at once)")
+      .range(0, 1000)
+      .defaults(30);
   s.number("robot_server.sim_board_timeout_s", "--sim: how long to wait for sim/boards [s]")
       .range(0.1, 600)
       .defaults(10.0);
@@ -56,6 +61,7 @@ RobotServerSettings readRobotServerSettings(const frame::Config& config) {
                                                             : core::MotionPriority::kTranslation;
   s.command_timeout = std::chrono::milliseconds(c.get<int>("command_timeout_ms"));
   s.answer_wait = std::chrono::milliseconds(c.get<int>("answer_wait_ms"));
+  s.idle_answer_grace = std::chrono::milliseconds(c.get<int>("idle_answer_grace_ms"));
   s.sim_board_timeout = std::chrono::milliseconds(
       static_cast<std::int64_t>(std::llround(c.get<double>("sim_board_timeout_s") * 1000.0)));
   return s;
@@ -82,6 +88,7 @@ RobotServerConfig makeRobotServerConfig(const RobotServerSettings& settings,
   c.priority = settings.priority;
   c.command_timeout_ns = std::chrono::nanoseconds(settings.command_timeout).count();
   c.lockstep = frame.time_mode == frame::TimeMode::Lockstep;
+  c.idle_answer_grace_ns = std::chrono::nanoseconds(settings.idle_answer_grace).count();
   return c;
 }
 

@@ -178,6 +178,12 @@ int runPathFollowing(const PathFollowingArgs& a) {
   }
   out["startup_s"] = first_tick_wall;
   out["sim_speed"] = wall - first_tick_wall > 0 ? sim_time / (wall - first_tick_wall) : 0.0;
+  // A robot that never drove has "followed" nothing: its errors are those of standing at the
+  // start (every command late or missing), which must not pass for a result.
+  if (failure.empty() && sim_time > 1.0 && scorer.metrics().maxWheelSpeed() == 0.0) {
+    failure = "the robot never drove (no drive command reached the wheels; see the logs in " +
+              a.log_dir + ")";
+  }
   if (!failure.empty()) out["error"] = failure;
   std::cout << out.dump() << std::endl;
   return failure.empty() ? 0 : 1;

@@ -165,6 +165,36 @@ TEST_F(RobotServerTest, TicksWithoutCommandsRunZeroCyclesOncePerTick) {
   for (const auto& c : board.cycles) EXPECT_EQ(c.wheels, Eigen::Vector3d::Zero());
 }
 
+TEST(RobotServerGrace, AStaleTickWaitsItsGraceForACommandBeforeTheZeroAnswer) {
+  // A slow tactics (starting up, a long solve) must hold the simulation: the tick that finds
+  // no fresh command is answered with zeros only after the grace of wall-clock time.
+  constexpr std::int64_t kMs = 1'000'000;
+  FakeBoard board;
+  frame::HealthStats health("robot_server");
+  RobotServerConfig c = config(true);
+  c.idle_answer_grace_ns = 30 * kMs;
+  RobotServer server(c, board, health);
+  server.onTick(tick(0), 1000 * kMs);
+  EXPECT_TRUE(board.cycles.empty()) << "no answer before the grace";
+  ASSERT_TRUE(server.pollDeadline().has_value());
+  EXPECT_EQ(*server.pollDeadline(), 1030 * kMs);
+  EXPECT_FALSE(server.poll(1029 * kMs).cycled);
+  // The command for the tick arrives within the grace: its cycle is the answer, no zero cycle.
+  EXPECT_TRUE(server.onDriveCommand(command(0, 0.5, 0.0, 0.0), 0).cycled);
+  EXPECT_FALSE(server.pollDeadline().has_value());
+  EXPECT_FALSE(server.poll(2000 * kMs).cycled);
+  ASSERT_EQ(board.cycles.size(), 1u);
+  EXPECT_GT(board.cycles[0].wheels.cwiseAbs().maxCoeff(), 0.0);
+  // Tactics goes silent: a stale tick (120 ms after the command) is answered with zeros once
+  // its grace has passed, and only once.
+  server.onTick(tick(6 * kTick), 3000 * kMs);
+  EXPECT_EQ(board.cycles.size(), 1u);
+  EXPECT_TRUE(server.poll(3030 * kMs).cycled);
+  EXPECT_FALSE(server.poll(3100 * kMs).cycled);
+  ASSERT_EQ(board.cycles.size(), 2u);
+  EXPECT_EQ(board.cycles[1].wheels, Eigen::Vector3d::Zero());
+}
+
 TEST_F(RobotServerTest, LockstepDeadlineSendsZerosAfterTheTimeoutAndResumes) {
   server.onDriveCommand(command(0, 0.5, 0.0, 0.0), 0);
   for (std::int64_t t = kTick; t <= 5 * kTick; t += kTick) {
