@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# The main job. Today: field_sim and one robot stack (all seven processes, the motor board
-# emulated on a pty) follow the eight path of thesis ch. 4.4 in lockstep for 60 s of simulated
-# time; prints one JSON line of metrics computed from the simulator's ground truth.
-# Extra arguments go to `omni-experiment path-following` (see its --help), e.g. --controller vv.
+# The main job: a simulated 3 v 3 match of 2 simulated minutes as real processes (field_sim, the
+# arbiter, omni-refbox, two referee_bridges, 2 x 3 robot stacks of six processes each, in
+# lockstep); progress on stderr, then one JSON line with the result (deploy/match.sh, README
+# "Matches"). Extra arguments go to deploy/match.sh, e.g. --seed 2 or --minutes 4.
+# The path-following experiment that run.sh ran before: build/bin/omni-experiment path-following.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-omni_setup >&2
-omni_build omni-experiment field_sim robot_server image_server image_processor \
-  environment_model tactics comm_server >&2
-exec "$OMNI_BUILD/bin/omni-experiment" path-following --seconds 60 --json \
-  --log-dir "$OMNI_BUILD/run-logs" "$@"
+for arg in "$@"; do
+  case "$arg" in
+    -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  esac
+done
+exec bash "$OMNI_ROOT/deploy/match.sh" --size 3v3 --minutes 2 "$@"
