@@ -185,10 +185,11 @@ void expectEnumNames(const std::string& idl_name, std::size_t count_in_code) {
 
 TEST(MessageJson, EnumsAreTheirIdlNamesAndUnknownValuesTheirNumbers) {
   expectEnumNames<msg::RefereeStage>("RefereeStage", msg::STAGE_POST_GAME + 1);
-  expectEnumNames<msg::RefereeCommand>("RefereeCommand", msg::COMMAND_SUBSTITUTION + 1);
+  expectEnumNames<msg::RefereeCommand>("RefereeCommand", msg::COMMAND_WELCOME + 1);
   expectEnumNames<msg::Role>("Role", msg::ROLE_DEFENDER + 1);
   expectEnumNames<msg::Intention>("Intention", msg::INTENTION_BLOCK + 1);
   expectEnumNames<msg::SimEventKind>("SimEventKind", msg::SIM_EVENT_COLLISION + 1);
+  expectEnumNames<msg::SimControlKind>("SimControlKind", msg::SIM_CONTROL_PLACE_ROBOT + 1);
 }
 
 TEST(MessageJson, FieldValuesAreTheSamples) {
