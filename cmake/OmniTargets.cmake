@@ -24,10 +24,16 @@ function(omni_core_module name)
   set_property(GLOBAL APPEND PROPERTY OMNI_CORE_MODULES ${target})
 endfunction()
 
-# omni_test(NAME SOURCES ... LIBS ... LABELS unit|integration|fuzz ...)
-# A GoogleTest executable; each TEST becomes a ctest test carrying the labels.
+# omni_test(NAME SOURCES ... LIBS ... LABELS unit|integration|fuzz ... [TIMEOUT S] [SERIAL])
+# A GoogleTest executable; each TEST becomes a ctest test carrying the labels. SERIAL: its tests
+# run alone (whole simulated matches, tens of processes each, must not share the 2 cores with
+# another such test: their wall-clock guards would fire).
 function(omni_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  set(serial FALSE)
+  if(T_SERIAL)
+    set(serial TRUE)
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
@@ -37,7 +43,7 @@ function(omni_test name)
   omni_warnings(${name})
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${serial})
 endfunction()
 
 # omni_bench(NAME SOURCES ... LIBS ...): a Google Benchmark program in build/bench.

@@ -85,7 +85,7 @@ robot_server:
   #                            # saturate (ch. 3.5.2)
   #   command_timeout_ms: 100  # no valid drive command for this long: the wheels get 0
   #   answer_wait_ms: 50       # lockstep: wall-clock bound on the wait for the board's answer
-  #   sim_board_timeout_s: 10  # --sim: how long to wait for the board on sim/boards
+  #   sim_board_timeout_s: 60  # --sim: how long to wait for the board on sim/boards
 
 # --- comm_server: the bridge between the robot and its team (team domain) -----------------
 

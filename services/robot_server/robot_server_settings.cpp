@@ -39,10 +39,10 @@ void declareRobotServerKeys(frame::ConfigSchema& s) {
             "lockstep: wall-clock wait [ms] of a tick without a fresh command before the robot "
             "server answers it with zero wheels (0: at once)")
       .range(0, 1000)
-      .defaults(30);
+      .defaults(10);
   s.number("robot_server.sim_board_timeout_s", "--sim: how long to wait for sim/boards [s]")
       .range(0.1, 600)
-      .defaults(10.0);
+      .defaults(60.0);
 }
 
 RobotServerSettings readRobotServerSettings(const frame::Config& config) {

@@ -11,8 +11,9 @@
 //   robot_server.command_timeout_ms  20..2000, 100          no valid command this long → SV 0 0 0
 //   robot_server.answer_wait_ms      0..1000, 50            lockstep: wall-clock bound on the wait
 //                                                           for the board's answer to a cycle
-//   robot_server.sim_board_timeout_s 0.1..600, 10           --sim: how long to wait for sim/boards
-//   robot_server.idle_answer_grace_ms 0..1000, 30           lockstep: wall-clock wait of a tick
+//   robot_server.sim_board_timeout_s 0.1..600, 60           --sim: how long to wait for sim/boards
+//                                                           (a match starts tens of processes at once)
+//   robot_server.idle_answer_grace_ms 0..1000, 10           lockstep: wall-clock wait of a tick
 //                                                           without a command before SV 0 0 0
 
 #include <chrono>
@@ -37,8 +38,8 @@ struct RobotServerSettings {
   core::MotionPriority priority = core::MotionPriority::kTranslation;
   std::chrono::milliseconds command_timeout{100};
   std::chrono::milliseconds answer_wait{50};
-  std::chrono::milliseconds idle_answer_grace{30};
-  std::chrono::milliseconds sim_board_timeout{10000};
+  std::chrono::milliseconds idle_answer_grace{10};
+  std::chrono::milliseconds sim_board_timeout{60000};
 };
 
 /// Reads the keys declared by declareRobotServerKeys.

@@ -4,7 +4,8 @@ omni_test(test_match_play
   SOURCES test_match_play.cpp ${omni_dds_test_sanitizer_sources}
   LIBS omni_integration_support omni_match_logic
   LABELS integration
-  TIMEOUT 900)
+  TIMEOUT 900
+  SERIAL)
 target_compile_definitions(test_match_play PRIVATE
   OMNI_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   OMNI_TEST_LOG_DIR="${CMAKE_BINARY_DIR}/test-logs")

@@ -27,7 +27,7 @@ TEST(RobotServerSettings, TheExampleConfigLoads) {
   EXPECT_EQ(s.priority, core::MotionPriority::kTranslation);
   EXPECT_EQ(s.command_timeout, std::chrono::milliseconds(100));
   EXPECT_EQ(s.answer_wait, std::chrono::milliseconds(50));
-  EXPECT_EQ(s.sim_board_timeout, std::chrono::milliseconds(10000));
+  EXPECT_EQ(s.sim_board_timeout, std::chrono::milliseconds(60000));
 }
 
 TEST(RobotServerSettings, OverridesAndTheirChecks) {
