@@ -260,15 +260,17 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
   EXPECT_LT(std::hypot(last->ball_position().x(), last->ball_position().y()), 0.5)
       << "the ball was played before START";
   double kicker = 1e9;
+  std::ostringstream team0;
   for (const auto& r : last->robots()) {
     if (r.team() == 0) {
+      team0 << ' ' << name(r) << " at (" << r.pose().x() << ", " << r.pose().y() << ")";
       EXPECT_LT(r.pose().x(), 0.15) << name(r) << " left its half";
       kicker = std::min(kicker, ballDistance(*last, r));
     } else {
       EXPECT_GT(r.pose().x(), -0.15) << name(r) << " left its half";
     }
   }
-  EXPECT_LT(kicker, 1.0) << "no robot of team 0 stands at the ball to take the kick-off";
+  EXPECT_LT(kicker, 1.0) << "no robot of team 0 stands at the ball to take the kick-off:" << team0.str();
   ASSERT_EQ(team1_closest.size(), 3u);
   for (const auto& [robot, closest] : team1_closest) {
     EXPECT_GE(closest, 3.0) << robot << " came within " << closest << " m of the ball, "
