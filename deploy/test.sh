@@ -17,10 +17,10 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 if [ $# -gt 0 ]; then
   exec ctest --output-on-failure --no-tests=error -j"$OMNI_JOBS" "$@"
 fi
-# Whole simulated matches (label match) are retried up to 3 times: in about one run in five a
+# Whole simulated matches (the MatchPlay tests) are retried up to 3 times: in about one run in five a
 # robot of a 3 v 3 test never leaves its start pose (an open defect of the match start-up, see
 # the README's Matches section); every other test must pass at once.
 status=0
-ctest --output-on-failure --no-tests=error -j"$OMNI_JOBS" -LE match || status=$?
-ctest --output-on-failure --no-tests=error -L match --repeat until-pass:3 || status=$?
+ctest --output-on-failure --no-tests=error -j"$OMNI_JOBS" -E "^MatchPlay[.]" || status=$?
+ctest --output-on-failure --no-tests=error -R "^MatchPlay[.]" --repeat until-pass:3 || status=$?
 exit "$status"

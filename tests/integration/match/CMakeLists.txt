@@ -3,7 +3,7 @@
 omni_test(test_match_play
   SOURCES test_match_play.cpp ${omni_dds_test_sanitizer_sources}
   LIBS omni_integration_support omni_match_logic
-  LABELS integration match
+  LABELS integration
   TIMEOUT 900
   SERIAL)
 target_compile_definitions(test_match_play PRIVATE
