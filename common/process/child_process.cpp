@@ -49,6 +49,10 @@ ChildProcess::ChildProcess(const std::string& program, const std::vector<std::st
     ::posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path.c_str(),
                                        O_WRONLY | O_CREAT | O_TRUNC, 0644);
   }
+  // Only stdin/out/err reach the child: the parent's DDS sockets, shared-memory segments and
+  // lock files (a test's participants, a domain lock) are none of its business, and an
+  // inherited socket or lock would outlive the parent's own use of it.
+  ::posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
   const int error =
       ::posix_spawn(&pid_, program.c_str(), &actions, nullptr, argv.data(), envp.data());
   ::posix_spawn_file_actions_destroy(&actions);

@@ -12,6 +12,11 @@
     omni.team   team domain: Fast DDS's built-in transports (UDPv4 on every interface with
                 multicast discovery, plus shared memory between participants on one host): the WLAN.
 
+  Every participant announces itself 20 times at 100 ms, then every second (Fast DDS: 5 times,
+  then every 3 s). Announcements are best effort; under the start-up load of a simulated match
+  (tens of processes on two cores) a few were lost, and two participants then met up to 3 s late,
+  12 s of simulated time in which a robot had no referee state.
+
   Writer and reader profiles, one of each per topic, named after the topic. They must agree with
   the topic table in common/dds/topics.cpp, which explains the choices; omni::dds refuses to create
   an entity whose profile disagrees, and test_dds_config checks the whole file. Tuning that the
@@ -61,6 +66,17 @@
                     <transport_id>omni.udp.loopback</transport_id>
                 </userTransports>
                 <builtin>
+                    <discovery_config>
+                        <leaseAnnouncement>
+                            <sec>1</sec>
+                        </leaseAnnouncement>
+                        <initialAnnouncements>
+                            <count>20</count>
+                            <period>
+                                <nanosec>100000000</nanosec>
+                            </period>
+                        </initialAnnouncements>
+                    </discovery_config>
                     <!-- An explicit unicast list keeps Fast DDS from opening its default
                          multicast discovery sockets; the port is the standard one. -->
                     <metatrafficUnicastLocatorList>
@@ -90,6 +106,17 @@
                     <transport_id>omni.udp.loopback</transport_id>
                 </userTransports>
                 <builtin>
+                    <discovery_config>
+                        <leaseAnnouncement>
+                            <sec>1</sec>
+                        </leaseAnnouncement>
+                        <initialAnnouncements>
+                            <count>20</count>
+                            <period>
+                                <nanosec>100000000</nanosec>
+                            </period>
+                        </initialAnnouncements>
+                    </discovery_config>
                     <!-- An explicit unicast list keeps Fast DDS from opening its default
                          multicast discovery sockets; the port is the standard one. -->
                     <metatrafficUnicastLocatorList>
@@ -119,6 +146,17 @@
                     <transport_id>omni.udp.loopback</transport_id>
                 </userTransports>
                 <builtin>
+                    <discovery_config>
+                        <leaseAnnouncement>
+                            <sec>1</sec>
+                        </leaseAnnouncement>
+                        <initialAnnouncements>
+                            <count>20</count>
+                            <period>
+                                <nanosec>100000000</nanosec>
+                            </period>
+                        </initialAnnouncements>
+                    </discovery_config>
                     <!-- An explicit unicast list keeps Fast DDS from opening its default
                          multicast discovery sockets; the port is the standard one. -->
                     <metatrafficUnicastLocatorList>
@@ -142,6 +180,19 @@
         <participant profile_name="omni.team">
             <rtps>
                 <name>omniteam team domain</name>
+                <builtin>
+                    <discovery_config>
+                        <leaseAnnouncement>
+                            <sec>1</sec>
+                        </leaseAnnouncement>
+                        <initialAnnouncements>
+                            <count>20</count>
+                            <period>
+                                <nanosec>100000000</nanosec>
+                            </period>
+                        </initialAnnouncements>
+                    </discovery_config>
+                </builtin>
             </rtps>
         </participant>
 

@@ -74,12 +74,12 @@ class Wakeup {
   bool pending_ = false;
 };
 
-/// Waits (wall clock, bounded) for this robot's entry on sim/boards.
+/// Waits (wall clock, bounded) for this robot's entry on sim/boards, read through `field`.
 std::optional<robot_server::SimBoardChoice> waitForSimBoard(frame::ServiceContext& ctx,
+                                                            dds::Participant& field,
                                                             const dds::ShutdownSignal& shutdown,
                                                             std::chrono::milliseconds timeout) {
-  const dds::Domain field_domain = dds::fieldDomain();
-  dds::Participant field(field_domain, {.name = "robot_server"});
+  const dds::Domain field_domain = field.domain();
   dds::Reader<msg::SimBoard, msg::SimBoardPubSubType> boards(field, dds::TopicId::SimBoards);
   const auto until = Steady::now() + timeout;
   while (!shutdown.requested()) {
@@ -91,10 +91,10 @@ std::optional<robot_server::SimBoardChoice> waitForSimBoard(frame::ServiceContex
     }
     if (Steady::now() >= until) {
       throw std::runtime_error(fmt::format(
-          "no sim/boards entry for team {} robot {} on {} within {:g} s (is field_sim running "
-          "with this robot, on the same OMNI_DOMAIN_OFFSET?)",
+          "no sim/boards entry for team {} robot {} on {} within {:g} s, {} writer(s) matched "
+          "(is field_sim running with this robot, on the same OMNI_DOMAIN_OFFSET?)",
           ctx.frame.team_slot, ctx.frame.robot, dds::describe(field_domain),
-          std::chrono::duration<double>(timeout).count()));
+          std::chrono::duration<double>(timeout).count(), boards.matchedWriters()));
     }
   }
   return std::nullopt;
@@ -107,8 +107,15 @@ int run(frame::ServiceContext& ctx, const Options& options) {
 
   std::string port = options.port.empty() ? settings.device : options.port;
   core::RobotGeometry geometry = robot_server::configuredGeometry(settings);
+  // The field participant lives as long as the process. A short-lived one here (gone as soon as
+  // the board was found, while the rest of a match was still joining the field domain) left a
+  // robot_server without sim/boards for its whole 60 s wait in 4 of about 50 3 v 3 start-ups,
+  // with the writer on line (the cause inside Fast DDS 2.9 was not pinned down); none in 45
+  // since it stays.
+  std::optional<dds::Participant> field;
   if (options.sim) {
-    const auto board = waitForSimBoard(ctx, shutdown, settings.sim_board_timeout);
+    field.emplace(dds::fieldDomain(), dds::ParticipantOptions{.name = "robot_server"});
+    const auto board = waitForSimBoard(ctx, *field, shutdown, settings.sim_board_timeout);
     if (!board) return 0;  // shut down while waiting
     port = board->port;
     geometry = robot_server::simulatedGeometry(board->goalkeeper, settings);

@@ -314,6 +314,22 @@ TEST_F(Profiles, RobotAndFieldParticipantsUseOnlyHostLocalTransports) {
   EXPECT_TRUE(team.transport().use_builtin_transports);
 }
 
+// Every participant announces itself often enough that one lost announcement costs little at
+// the start of a lockstep match (deploy/dds/omniteam_profiles.xml).
+TEST_F(Profiles, EveryParticipantAnnouncesItself20TimesAt100MsThenEverySecond) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  for (const std::string_view profile :
+       {participantProfile(DomainKind::Robot), participantProfile(DomainKind::Robot, true),
+        participantProfile(DomainKind::Field), participantProfile(DomainKind::Team)}) {
+    fdds::DomainParticipantQos qos;
+    ASSERT_EQ(factory->get_participant_qos_from_profile(std::string(profile), qos), ReturnCode_t::RETCODE_OK);
+    const auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    EXPECT_EQ(discovery.initial_announcements.count, 20U) << profile;
+    EXPECT_EQ(discovery.initial_announcements.period, eprosima::fastrtps::Duration_t(0, 100'000'000)) << profile;
+    EXPECT_EQ(discovery.leaseDuration_announcementperiod, eprosima::fastrtps::Duration_t(1, 0)) << profile;
+  }
+}
+
 // Wiring errors surface when the entity is created, not as silence on the wire.
 TEST_F(Profiles, WrongDomainOrWrongTypeIsRejected) {
   using Image = TopicTypes<TopicId::CameraImage>::Type;

@@ -63,7 +63,10 @@ void MatchLauncher::startRefbox() {
 void MatchLauncher::startBridge(int team, std::chrono::milliseconds timeout) {
   requireBinary("referee_bridge");
   const std::string name = "referee_bridge_t" + std::to_string(team);
-  dds::Participant participant(dds::teamDomain(team, setup_.launch.domain_offset));
+  // The participant stays until the launcher goes, so that none comes and goes on the team
+  // domain while the robots' comm_servers join it (as robot_server keeps its field participant).
+  auto& participant = *team_participants_.emplace_back(
+      std::make_unique<dds::Participant>(dds::teamDomain(team, setup_.launch.domain_offset)));
   dds::Reader<msg::RefereeState, msg::RefereeStatePubSubType> state(participant, dds::TopicId::RefereeState);
   group_.start(name, setup_.launch.bin_dir / "referee_bridge",
                {"--team", std::to_string(team), "--log-level", setup_.launch.log_level,

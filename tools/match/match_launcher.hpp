@@ -9,10 +9,12 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "dds/participant.hpp"
 #include "process_group.hpp"
 #include "stack_launcher.hpp"
 
@@ -60,6 +62,7 @@ class MatchLauncher {
  private:
   void requireBinary(const std::string& name) const;
   MatchSetup setup_;
+  std::vector<std::unique_ptr<dds::Participant>> team_participants_;  ///< startBridge's
   ProcessGroup group_;
 };
 
