@@ -1,7 +1,7 @@
 # Simulated matches as real processes: field_sim, omni-refbox, the referee_bridges, the arbiter
 # (or the test playing it) and the robot stacks in play mode (tools/match's launcher).
 omni_test(test_match_play
-  SOURCES test_match_play.cpp ${omni_dds_test_sanitizer_sources}
+  SOURCES test_match_play.cpp robot_probe.cpp ${omni_dds_test_sanitizer_sources}
   LIBS omni_integration_support omni_match_logic
   LABELS integration
   TIMEOUT 900

@@ -30,6 +30,7 @@
 #include "msg/refereePubSubTypes.h"
 #include "msg/simPubSubTypes.h"
 #include "process/child_process.hpp"
+#include "robot_probe.hpp"
 #include "support/domain_slot.hpp"
 
 namespace omni {
@@ -81,13 +82,15 @@ class Referee {
   std::uint32_t seq_ = 0;
 };
 
-// Takes ground truth until `each` returns false, `until_sim` simulated seconds, or a wall limit
-// (a stalled simulation); returns the last simulated time seen.
+// Takes ground truth until `each` returns false, `until_sim` simulated seconds, a wall limit
+// (a stalled simulation), or a process of the match ending (the match cannot go on as meant);
+// returns the last simulated time seen.
 double follow(TruthReader& truth, double until_sim, std::chrono::seconds wall_limit,
-              const std::function<bool(const msg::SimTruth&)>& each) {
+              tools::MatchLauncher& match, const std::function<bool(const msg::SimTruth&)>& each) {
   const auto deadline = std::chrono::steady_clock::now() + wall_limit;
   double t = 0.0;
   while (t < until_sim && std::chrono::steady_clock::now() < deadline) {
+    if (!match.exited().empty()) return t;
     if (!truth.waitForData(200ms)) continue;
     for (const msg::SimTruth& s : truth.takeAll()) {
       if (s.robots().empty() || s.tick() == 0) continue;
@@ -167,7 +170,7 @@ TEST(MatchPlay, StopReachesEveryRobotOfBothTeamsAndAllStandStillWithin1s) {
   // Kick-off for team 0, then play: the robots go for the ball.
   bool kicked_off = false, started = false;
   double start_sim = 0.0, fastest = 0.0;
-  double t = follow(truth, 1e9, 300s, [&](const msg::SimTruth& s) {
+  double t = follow(truth, 1e9, 300s, match, [&](const msg::SimTruth& s) {
     const double now = simSeconds(s);
     if (!kicked_off && now > 1.0) {
       referee.call(msg::COMMAND_KICKOFF, 0, now);
@@ -193,7 +196,7 @@ TEST(MatchPlay, StopReachesEveryRobotOfBothTeamsAndAllStandStillWithin1s) {
   // largest speed.
   std::map<std::pair<int, int>, double> moving_after;
   std::optional<double> all_arrived;
-  t = follow(truth, 1e9, 300s, [&](const msg::SimTruth& s) {
+  t = follow(truth, 1e9, 300s, match, [&](const msg::SimTruth& s) {
     const double now = simSeconds(s);
     states.poll(msg::COMMAND_STOP, now);
     for (const auto& r : s.robots()) {
@@ -220,6 +223,11 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
   dds::Participant field(dds::fieldDomain(slot.offset()));
   TruthReader truth(field, dds::TopicId::SimTruth);
   Referee referee(field);
+  std::map<std::string, std::unique_ptr<test::RobotProbe>> probes;  // by name(), for failures
+  for (const tools::SimRobot& r : setup.launch.robots) {
+    probes["team " + std::to_string(r.team) + " robot " + std::to_string(r.robot)] =
+        std::make_unique<test::RobotProbe>(r.team, r.robot, slot.offset());
+  }
   tools::MatchLauncher match(setup);
   startRefereedField(match);
   match.startRobots();
@@ -230,7 +238,7 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
   std::optional<msg::SimTruth> last;
   std::map<std::string, double> team1_closest;  // over the last 3 s
   std::map<std::string, std::string> team1_where;  // where and when it was closest
-  const double t = follow(truth, 1e9, 300s, [&](const msg::SimTruth& s) {
+  const double t = follow(truth, 1e9, 300s, match, [&](const msg::SimTruth& s) {
     const double now = simSeconds(s);
     if (!called && now > 1.0) {
       referee.call(msg::COMMAND_KICKOFF, 0, now);
@@ -250,6 +258,7 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
         }
       }
     }
+    for (auto& [n, p] : probes) p->poll();
     last = s;
     return now < called_at + 12.0;
   });
@@ -270,11 +279,13 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
       EXPECT_GT(r.pose().x(), -0.15) << name(r) << " left its half";
     }
   }
-  EXPECT_LT(kicker, 1.0) << "no robot of team 0 stands at the ball to take the kick-off:" << team0.str();
+  EXPECT_LT(kicker, 1.0) << "no robot of team 0 stands at the ball to take the kick-off:" << team0.str()
+                         << "\n" << probes.at("team 0 robot 2")->describe() << "\n"
+                         << probes.at("team 0 robot 3")->describe();
   ASSERT_EQ(team1_closest.size(), 3u);
   for (const auto& [robot, closest] : team1_closest) {
     EXPECT_GE(closest, 3.0) << robot << " came within " << closest << " m of the ball, "
-                            << team1_where[robot];
+                            << team1_where[robot] << "\n" << probes.at(robot)->describe();
   }
   EXPECT_EQ(exitedList(match), "none");
 }
@@ -328,7 +339,7 @@ TEST(MatchPlay, ARobotStackStartedLateLearnsTheCurrentGameState) {
   // The game runs without team 0's stack: kick-off for team 0 (team 1's robot positions itself;
   // the ball waits on the centre spot, which nobody may touch before START).
   bool kicked_off = false;
-  double t = follow(truth, 1e9, 300s, [&](const msg::SimTruth& s) {
+  double t = follow(truth, 1e9, 300s, match, [&](const msg::SimTruth& s) {
     const double now = simSeconds(s);
     if (!kicked_off && now > 0.5) {
       referee.call(msg::COMMAND_KICKOFF, 0, now);
@@ -346,6 +357,7 @@ TEST(MatchPlay, ARobotStackStartedLateLearnsTheCurrentGameState) {
   ASSERT_TRUE(current.has_value());
   ASSERT_EQ(current->last_command(), msg::COMMAND_KICKOFF);
 
+  test::RobotProbe probe(late.team, late.robot, slot.offset());
   match.startRobot(late);
   dds::Participant robot(dds::robotDomain(late.team, late.robot, slot.offset()));
   StateReader robot_state(robot, dds::TopicId::RefereeState);
@@ -353,8 +365,9 @@ TEST(MatchPlay, ARobotStackStartedLateLearnsTheCurrentGameState) {
   double first_x = 0.0, first_y = 0.0, moved = 0.0, to_ball = 1e9;
   std::optional<double> first_seen;
   std::string where;  // the late robot and the ball at the end, for the failure message
-  t = follow(truth, 1e9, 300s, [&](const msg::SimTruth& s) {
+  t = follow(truth, 1e9, 300s, match, [&](const msg::SimTruth& s) {
     const double now = simSeconds(s);
+    probe.poll();
     for (const auto& st : robot_state.takeAll()) learned = st;
     for (const auto& r : s.robots()) {
       if (r.team() != late.team || r.robot() != late.robot) continue;
@@ -382,7 +395,8 @@ TEST(MatchPlay, ARobotStackStartedLateLearnsTheCurrentGameState) {
   EXPECT_TRUE(learned->connected());
   // ... and its tactics plays it: under STOP (what it holds without a state) it would stand;
   // for its own kick-off it goes to the ball (2.9 m away at the start).
-  EXPECT_GT(moved, 0.5) << "the late robot did not move in 15 simulated seconds: " << where;
+  EXPECT_GT(moved, 0.5) << "the late robot did not move in 15 simulated seconds: " << where << "\n"
+                        << probe.describe();
   EXPECT_LT(to_ball, 1.0) << "the late robot did not take its kick-off position: " << where;
   EXPECT_EQ(exitedList(match), "none");
 }

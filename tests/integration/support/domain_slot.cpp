@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -14,8 +15,10 @@ namespace omni::test {
 
 DomainSlot::DomainSlot(std::chrono::milliseconds timeout) {
   constexpr int kSlots = dds::kMaxDomainOffset / dds::kDomainsPerOffset;
-  // Start at a pid-dependent slot so that concurrent processes rarely contend for one lock.
-  const int first = static_cast<int>(::getpid() % kSlots);
+  // Start at a pid-dependent slot so that concurrent processes rarely contend for one lock;
+  // OMNI_TEST_SLOT=n starts at slot n (offset 19 n), to attach omni-topic to a running test.
+  int first = static_cast<int>(::getpid() % kSlots);
+  if (const char* wanted = std::getenv("OMNI_TEST_SLOT")) first = (std::atoi(wanted) - 1 + kSlots) % kSlots;
   const auto until = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     for (int i = 0; i < kSlots; ++i) {
