@@ -23,7 +23,7 @@ RelayedFrame ImageServer::relay(const msg::SimTick& tick, std::optional<HeldFeat
   if (held) {
     msg::VisionFeatures features = std::move(held->features);
     features.robot(static_cast<std::uint8_t>(params_.robot));
-    features.stamp_ns(tick.sim_time_ns());
+    features.stamp_ns(params_.camera_clock ? params_.camera_clock() : tick.sim_time_ns());
     features.seq(static_cast<std::uint32_t>(tick.tick()));
     frame.features = std::move(features);
   }

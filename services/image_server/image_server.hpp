@@ -9,8 +9,9 @@
 // - sim/sensing samples of other robots are not this robot's camera: ignored, not counted.
 // - Own samples are validated (vision::checkFeatures: finite positions, confidences in [0, 1],
 //   widths >= 0); a bad one is dropped and counted invalid.
-// - The features go out with robot = own number, stamp = the tick's sim_time_ns and seq = the
-//   tick number (mod 2^32): in simulation the tick is the exposure time of the frame. The
+// - The features go out with robot = own number, stamp = the tick's sim_time_ns (realtime: the
+//   camera clock's time at relay, ImageServerParams::camera_clock) and seq = the tick number
+//   (mod 2^32): in simulation the tick is the exposure time of the frame. The
 //   sample's own robot and stamp fields are not used (the instance key names the robot).
 //
 // Order, for lockstep: a tick and the features of the same tick go out together, the features
@@ -35,6 +36,7 @@
 // sim_time_ns.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,6 +55,11 @@ inline constexpr std::string_view kTicksWithoutFeatures = "ticks_without_feature
 struct ImageServerParams {
   int team = 0;   ///< own team slot, 0 or 1
   int robot = 1;  ///< own robot number, 1..8
+  /// Realtime: the camera's clock, read when a frame is relayed, stamps its features (as a
+  /// camera driver stamps a frame at capture), so that they share the robot's time with the
+  /// odometry; the simulator's tick time would lie in another time base. Empty in lockstep,
+  /// where the tick's sim_time_ns is the robot's time.
+  std::function<std::int64_t()> camera_clock;
 };
 
 /// One relayed frame: publish `features` (if any) on camera/sim_features, then `tick` on

@@ -28,8 +28,10 @@ using SensingReader = dds::Reader<msg::SimSensing, msg::SimSensingPubSubType>;
 using TickReader = dds::Reader<msg::SimTick, msg::SimTickPubSubType>;
 
 int run(frame::ServiceContext& ctx) {
-  const image_server::ImageServerParams params =
-      image_server::paramsFromConfig(ctx.config, ctx.frame);
+  image_server::ImageServerParams params = image_server::paramsFromConfig(ctx.config, ctx.frame);
+  if (ctx.frame.time_mode == frame::TimeMode::Realtime) {
+    params.camera_clock = [&ctx] { return ctx.clock->now(); };
+  }
   dds::ShutdownSignal shutdown;
   dds::Participant field(dds::fieldDomain(), {.name = "image_server"});
   dds::Participant robot(dds::robotDomain(ctx.frame.team_slot, ctx.frame.robot),

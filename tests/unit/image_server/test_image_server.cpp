@@ -49,7 +49,7 @@ std::uint64_t counter(const frame::HealthStats& h, std::string_view name) {
 
 struct Fixture : ::testing::Test {
   frame::HealthStats health{"image_server"};
-  ImageServer server{{.team = 1, .robot = 4}, health};
+  ImageServer server{{.team = 1, .robot = 4, .camera_clock = {}}, health};
 };
 
 using ImageServerTest = Fixture;
@@ -73,6 +73,20 @@ TEST_F(ImageServerTest, SensingThenTickRelaysTheFeaturesWithTheTick) {
   ASSERT_EQ(out.frames[0].features->balls().size(), 1U);
   EXPECT_DOUBLE_EQ(out.frames[0].features->balls()[0].position().x(), 1.0);
   EXPECT_DOUBLE_EQ(out.frames[0].features->balls()[0].confidence(), 0.8);
+}
+
+TEST(ImageServerRealtime, TheCameraClockStampsTheFeaturesAndTheTickKeepsItsSimulatedTime) {
+  frame::HealthStats health{"image_server"};
+  std::int64_t camera_now = 1'700'000'000'000'000'000;
+  ImageServer server({.team = 1, .robot = 4, .camera_clock = [&camera_now] { return camera_now; }}, health);
+  EXPECT_TRUE(server.onSensing(sensing(7)).frames.empty());
+  camera_now += 3'000'000;  // the frame is relayed 3 ms later: the relay time is its stamp
+  const auto out = server.onTick(tick(7));
+  ASSERT_EQ(out.frames.size(), 1U);
+  ASSERT_TRUE(out.frames[0].features.has_value());
+  EXPECT_EQ(out.frames[0].features->stamp_ns(), camera_now);
+  EXPECT_EQ(out.frames[0].features->seq(), 7U);
+  EXPECT_EQ(out.frames[0].tick.sim_time_ns(), 7 * kTickNs);
 }
 
 TEST_F(ImageServerTest, TickThenSensingHoldsTheTickUntilItsFeaturesCome) {
@@ -193,8 +207,8 @@ TEST_F(ImageServerTest, EveryTickIsRelayedOnceInOrderWhateverTheArrivalOrder) {
 
 TEST(ImageServerParams, AreChecked) {
   frame::HealthStats health("image_server");
-  EXPECT_THROW(ImageServer({.team = 2, .robot = 1}, health), std::invalid_argument);
-  EXPECT_THROW(ImageServer({.team = 0, .robot = 9}, health), std::invalid_argument);
+  EXPECT_THROW(ImageServer({.team = 2, .robot = 1, .camera_clock = {}}, health), std::invalid_argument);
+  EXPECT_THROW(ImageServer({.team = 0, .robot = 9, .camera_clock = {}}, health), std::invalid_argument);
 }
 
 frame::ServiceSpec spec() {
