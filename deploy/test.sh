@@ -14,13 +14,4 @@ echo "test.sh: build took $(( $(date +%s) - start )) s"
 cd "$OMNI_BUILD"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-if [ $# -gt 0 ]; then
-  exec ctest --output-on-failure --no-tests=error -j"$OMNI_JOBS" "$@"
-fi
-# Whole simulated matches (the MatchPlay tests) are retried up to 3 times: in about one run in five a
-# robot of a 3 v 3 test never leaves its start pose (an open defect of the match start-up, see
-# the README's Matches section); every other test must pass at once.
-status=0
-ctest --output-on-failure --no-tests=error -j"$OMNI_JOBS" -E "^MatchPlay[.]" || status=$?
-ctest --output-on-failure --no-tests=error -R "^MatchPlay[.]" --repeat until-pass:3 || status=$?
-exit "$status"
+exec ctest --output-on-failure --no-tests=error -j"$OMNI_JOBS" "$@"

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", a.seed, "simulation seed")->check(CLI::Range(0, 2147483647))->capture_default_str();
   app.add_flag("--realtime", a.realtime,
                "every process in realtime mode instead of lockstep: robot_server's 50 Hz loops pace "
-               "field_sim (the robots do not play in it yet: README, Matches)");
+               "field_sim at 1.0x, every process keeps its own clock");
   app.add_flag("--json", a.json, "print the result as one JSON line (the only output format)");
   app.add_option("--log-dir", a.log_dir, "every process's stderr goes to <name>.log here")->capture_default_str();
   app.add_option("--offset", a.offset, "DDS domain offset (default: OMNI_DOMAIN_OFFSET or 0); "

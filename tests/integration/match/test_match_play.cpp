@@ -4,7 +4,7 @@
 // TCP, which publish referee/state to their teams; (c) runs omni-match with the real arbiter.
 //   (a) STOP reaches every robot of both teams, and each stands still within 1 s of it;
 //   (b) kick-off for team 0: its robots take kick-off positions, team 1 keeps 3 m from the ball;
-//   (c) a 1 v 0 match scores within 3 simulated minutes;
+//   (c) a 1 v 0 match scores within 3 simulated minutes, and within 1 minute in realtime;
 //   (e) a robot stack started late learns the current game state (a kick-off being prepared)
 //       at once and plays it.
 
@@ -290,33 +290,53 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
   EXPECT_EQ(exitedList(match), "none");
 }
 
-TEST(MatchPlay, OneVersusZeroScoresWithinThreeSimulatedMinutes) {
+// Runs omni-match itself (the real arbiter) with `args` on a domain slot of its own; checks its
+// exit and its one result line, which it returns.
+nlohmann::json runOmniMatch(const std::string& name, const std::string& args) {
   test::DomainSlot slot;
-  const std::string log_dir = std::string(OMNI_TEST_LOG_DIR) + "/match_1v0";
+  const std::string log_dir = std::string(OMNI_TEST_LOG_DIR) + "/match_" + name;
   std::filesystem::create_directories(log_dir);
   const std::string out_file = log_dir + "/result.json";
-  // omni-match itself, with the real arbiter: two halves of 1.5 simulated minutes.
   process::ChildProcess tool(
       "/bin/sh",
-      {"-c", "exec " + std::string(OMNI_BIN_DIR) +
-                 "/omni-match --size 1v0 --minutes 3 --seed 1 --json --progress 10 --domain-locked"
-                 " --offset " + std::to_string(slot.offset()) + " --log-dir " + log_dir + " > " + out_file},
+      {"-c", "exec " + std::string(OMNI_BIN_DIR) + "/omni-match " + args +
+                 " --json --progress 10 --domain-locked --offset " + std::to_string(slot.offset()) +
+                 " --log-dir " + log_dir + " > " + out_file},
       {}, log_dir + "/omni-match.err");
   const auto status = tool.wait(std::chrono::minutes(12));
-  ASSERT_TRUE(status.has_value()) << "omni-match did not end";
+  EXPECT_TRUE(status.has_value()) << "omni-match did not end";
   EXPECT_TRUE(process::exitedWith(status, 0)) << process::describeStatus(status);
   std::ifstream in(out_file);
   std::string line;
-  ASSERT_TRUE(std::getline(in, line)) << "no result line";
+  if (!std::getline(in, line)) {
+    ADD_FAILURE() << "no result line";
+    return nlohmann::json::object();
+  }
   const auto r = nlohmann::json::parse(line);
-  EXPECT_FALSE(r.contains("error")) << r.dump();
-  EXPECT_TRUE(r["finished"].get<bool>()) << r.dump();
-  EXPECT_GE(r["score"]["team0"].get<int>(), 1) << r.dump();
-  EXPECT_LE(r["sim_seconds"].get<double>(), 3 * 60.0 + 60.0) << r.dump();
-  EXPECT_TRUE(r["stop"]["clean"].get<bool>()) << r.dump();
-  EXPECT_GT(r["sim_speed"].get<double>(), 0.0);
   std::string extra;
   EXPECT_FALSE(std::getline(in, extra)) << "more than one line on stdout: " << extra;
+  EXPECT_FALSE(r.contains("error")) << r.dump();
+  EXPECT_TRUE(r.value("finished", false)) << r.dump();
+  EXPECT_TRUE(r["stop"].value("clean", false)) << r.dump();
+  return r;
+}
+
+TEST(MatchPlay, OneVersusZeroScoresWithinThreeSimulatedMinutes) {
+  // Two halves of 1.5 simulated minutes.
+  const auto r = runOmniMatch("1v0", "--size 1v0 --minutes 3 --seed 1");
+  ASSERT_TRUE(r.contains("score")) << r.dump();
+  EXPECT_GE(r["score"]["team0"].get<int>(), 1) << r.dump();
+  EXPECT_LE(r["sim_seconds"].get<double>(), 3 * 60.0 + 60.0) << r.dump();
+  EXPECT_GT(r["sim_speed"].get<double>(), 0.0);
+}
+
+// In realtime every process keeps its own clock (robot_server's 50 Hz loop paces the
+// simulation): the chain plays there too. One minute of wall time.
+TEST(MatchPlay, InRealtimeOneVersusZeroScoresWithinOneMinute) {
+  const auto r = runOmniMatch("1v0_realtime", "--size 1v0 --minutes 1 --seed 1 --realtime");
+  ASSERT_TRUE(r.contains("score")) << r.dump();
+  EXPECT_TRUE(r["realtime"].get<bool>()) << r.dump();
+  EXPECT_GE(r["score"]["team0"].get<int>(), 1) << r.dump();
 }
 
 TEST(MatchPlay, ARobotStackStartedLateLearnsTheCurrentGameState) {
