@@ -242,10 +242,14 @@ TEST(ProfileCheck, ProcessWithADisagreeingProfileRefusesToStart) {
   std::stringstream buffer;
   buffer << in_file.rdbuf();
   std::string xml = buffer.str();
-  // robot/drive's deadline is the only 100 ms period in the file; make the writer's 200 ms.
+  // robot/drive's writer has a deadline of 100 ms, the first 100 ms period in its profile;
+  // make it 200 ms.
+  const auto writer = xml.find("<data_writer profile_name=\"robot/drive\">");
+  ASSERT_NE(writer, std::string::npos);
   const std::string from = "<nanosec>100000000</nanosec>";
-  const auto at = xml.find(from);
+  const auto at = xml.find(from, writer);
   ASSERT_NE(at, std::string::npos);
+  ASSERT_LT(at, xml.find("</data_writer>", writer)) << "robot/drive's writer has no 100 ms period";
   xml.replace(at, from.size(), "<nanosec>200000000</nanosec>");
 
   DomainSlot slot;

@@ -91,6 +91,9 @@ TEST(OneRobotStack, KillingTacticsStopsTheWheelsWithin100ms) {
   tools::StackLauncher stack(eightPathLaunch(slot.offset(), "deadline"));
   // Drive a while, then kill tactics and watch the commanded wheel speeds.
   follow(truth, 3.0, 120s, [](const msg::SimTruth&) {});
+  // Ticks that came while follow() returned would otherwise count as after the kill (at 25
+  // simulated seconds per wall second, a few): the first tick taken below is the kill's.
+  truth.takeAll();
   ASSERT_TRUE(stack.signal("tactics_t0r1", SIGKILL));
   std::optional<double> killed_at, stopped_at;
   follow(truth, 1e9, 30s, [&](const msg::SimTruth& s) {
