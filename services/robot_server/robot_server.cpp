@@ -27,6 +27,10 @@ bool RobotServer::commandStale(std::int64_t now_ns) const {
   return !command_time_ || now_ns - *command_time_ > config_.command_timeout_ns;
 }
 
+bool RobotServer::idleCycleDue(std::int64_t t) const {
+  return commandStale(t) && (!last_cycle_ || t > *last_cycle_);
+}
+
 RobotServerOutput RobotServer::onDriveCommand(const msg::DriveCommand& cmd, std::int64_t now_ns) {
   if (auto problem = checkDriveCommand(cmd, config_.robot, config_.limits)) {
     return reject(frame::kInvalidMessages, std::move(*problem));
@@ -70,7 +74,7 @@ RobotServerOutput RobotServer::onTick(const msg::SimTick& tick, std::int64_t wal
   }
   newest_time_ = std::max(newest_time_.value_or(t), t);
   RobotServerOutput out;
-  if (commandStale(t) && (!last_cycle_ || t > *last_cycle_)) {
+  if (idleCycleDue(t)) {
     if (config_.idle_answer_grace_ns <= 0) {
       out = cycle(t);
     } else if (!idle_tick_ || t > idle_tick_->time_ns) {
@@ -91,7 +95,7 @@ RobotServerOutput RobotServer::poll(std::int64_t wall_ns) {
   if (!idle_tick_ || wall_ns < *pollDeadline()) return out;
   const std::int64_t t = idle_tick_->time_ns;
   idle_tick_.reset();
-  if (commandStale(t) && (!last_cycle_ || t > *last_cycle_)) out = cycle(t);
+  if (idleCycleDue(t)) out = cycle(t);
   return out;
 }
 

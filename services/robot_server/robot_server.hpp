@@ -102,6 +102,8 @@ class RobotServer {
 
  private:
   RobotServerOutput cycle(std::int64_t now_ns);
+  /// Lockstep: a tick at t wants a zero cycle (no fresh command, no cycle at t or later yet).
+  bool idleCycleDue(std::int64_t t) const;
   void collect(std::int64_t now_ns, const BoardReport& report, RobotServerOutput& out);
   RobotServerOutput reject(std::string_view counter, std::string reason);
 
