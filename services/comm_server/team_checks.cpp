@@ -86,9 +86,10 @@ std::optional<std::string> checkRefereeState(const msg::RefereeState& m) {
   if (static_cast<std::uint32_t>(m.stage()) > static_cast<std::uint32_t>(msg::STAGE_POST_GAME)) {
     return "unknown stage " + std::to_string(static_cast<std::uint32_t>(m.stage()));
   }
-  if (static_cast<std::uint32_t>(m.last_command()) >
-      static_cast<std::uint32_t>(msg::COMMAND_WELCOME)) {  // the enum's last command
-    return "unknown command " + std::to_string(static_cast<std::uint32_t>(m.last_command()));
+  for (const msg::RefereeCommand c : {m.last_command(), m.set_piece()}) {
+    if (static_cast<std::uint32_t>(c) > static_cast<std::uint32_t>(msg::COMMAND_WELCOME)) {  // the enum's last
+      return "unknown command " + std::to_string(static_cast<std::uint32_t>(c));
+    }
   }
   if (!teamSlotOrNone(m.command_target_team()) || !teamSlotOrNone(m.set_piece_owner())) {
     return std::string("team slot other than 0, 1 or NO_TEAM");

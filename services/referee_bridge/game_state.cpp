@@ -62,8 +62,10 @@ Applied GameStateKeeper::apply(const RefboxMessage& message, std::int64_t now_ns
   updateScoreAndPenalties(command, slot, robot);
   if (isSetPiece(command)) {
     state_.set_piece_owner = slot;
+    state_.set_piece = command;
   } else if (clearsSetPiece(command)) {
     state_.set_piece_owner = kNoTeam;
+    state_.set_piece.reset();
   }
   state_.last_command = command;
   state_.command_target_team = slot;
@@ -151,6 +153,7 @@ void GameStateKeeper::safeStop(std::int64_t now_ns, bool connected) {
   state_.command_target_team = kNoTeam;
   state_.command_robot = 0;
   state_.set_piece_owner = kNoTeam;
+  state_.set_piece.reset();
   state_.connected = connected;
   state_.stamp_ns = now_ns;
 }

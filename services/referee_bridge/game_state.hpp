@@ -15,7 +15,8 @@
 // - set_piece_owner: the team of the last KICKOFF, FREEKICK, GOALKICK, THROWIN, CORNER or
 //   PENALTY; kept through START (the taker of the restart stays known) and through the
 //   information commands (cards, repairs, goals, substitutions, stage starts); cleared by STOP,
-//   DROP_BALL, PARK, HALF_TIME, END_GAME, GAMEOVER and RESET.
+//   DROP_BALL, PARK, HALF_TIME, END_GAME, GAMEOVER and RESET. set_piece is that command, kept
+//   and cleared with it (a robot that starts during the restart learns what is being taken).
 // - GOAL +1 (at most 255), SUBGOAL −1 (never below 0) for the target team.
 // - Cards and repairs per (team, robot id); robot id 0 when the message names none. At most
 //   kMaxPenalties entries; a new robot beyond that is not recorded (counted).
@@ -25,6 +26,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +68,7 @@ struct GameState {
   std::uint8_t command_target_team = kNoTeam;
   std::array<std::uint8_t, 2> score{0, 0};
   std::uint8_t set_piece_owner = kNoTeam;
+  std::optional<Command> set_piece;  ///< the set piece set_piece_owner takes
   std::uint32_t command_counter = 0;
   std::uint8_t command_robot = 0;
   bool connected = false;

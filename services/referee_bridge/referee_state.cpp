@@ -100,6 +100,7 @@ msg::RefereeState toRefereeState(const GameState& state) {
   m.command_target_team(state.command_target_team);
   m.score(state.score);
   m.set_piece_owner(state.set_piece_owner);
+  m.set_piece(state.set_piece ? toMessageCommand(*state.set_piece) : msg::COMMAND_NONE);
   m.command_counter(state.command_counter);
   m.command_robot(state.command_robot);
   m.connected(state.connected);

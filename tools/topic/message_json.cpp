@@ -148,7 +148,7 @@ OMNI_JSON_END
 OMNI_JSON_BEGIN(RobotPenalty) F(team) F(robot) F(yellow_cards) F(red_card) F(in_repair) OMNI_JSON_END
 OMNI_JSON_BEGIN(RefereeState)
   F(stamp_ns) F(stage) F(last_command) F(command_target_team) F(score) F(set_piece_owner)
-  F(command_counter) F(command_robot) F(connected) F(penalties)
+  F(set_piece) F(command_counter) F(command_robot) F(connected) F(penalties)
 OMNI_JSON_END
 
 OMNI_JSON_BEGIN(ArbiterCall) F(seq) F(sim_time_ns) F(command) F(target_team) F(robot) OMNI_JSON_END

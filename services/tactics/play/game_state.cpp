@@ -60,7 +60,12 @@ bool GameStateMachine::update(const msg::RefereeState& s) {
         state_.phase = Phase::kPlaying;
         if (state_.piece == SetPiece::kDropBall) state_ = {Phase::kPlaying, SetPiece::kNone, false};
       } else if (state_.phase != Phase::kPlaying) {
-        state_ = {Phase::kPlaying, SetPiece::kNone, false};
+        // No PREPARE seen (a tactics that started during the restart): the bridge's set_piece
+        // tells what is being taken.
+        const SetPiece pending = setPieceOf(s.set_piece());
+        const bool restart = pending != SetPiece::kNone && pending != SetPiece::kDropBall;
+        state_ = {Phase::kPlaying, restart ? pending : SetPiece::kNone,
+                  restart && s.set_piece_owner() == team_};
       }
       break;
     case msg::COMMAND_KICKOFF:

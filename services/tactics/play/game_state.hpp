@@ -11,7 +11,9 @@
 //   DROP_BALL                                  → PREPARE(drop ball)
 //   START                                      → PLAYING; after a PREPARE the set piece is a
 //                                                pending restart (ours: the taker kicks it;
-//                                                theirs: keep the distance) until restartTaken()
+//                                                theirs: keep the distance) until restartTaken();
+//                                                without a PREPARE (started late) the state's
+//                                                set_piece and set_piece_owner name it
 //   GOAL, SUBGOAL, cards, REPAIR(_END),
 //   SUBSTITUTION, IS_ALIVE, WELCOME, and the
 //   start of a half (FIRST_HALF, SECOND_HALF,

@@ -45,8 +45,10 @@ std::optional<std::string> checkReferee(const msg::RefereeState& s) {
   if (static_cast<int>(s.stage()) < 0 || s.stage() > msg::STAGE_POST_GAME) {
     return "referee stage " + std::to_string(static_cast<int>(s.stage())) + " unknown";
   }
-  if (static_cast<int>(s.last_command()) < 0 || s.last_command() > msg::COMMAND_WELCOME) {
-    return "referee command " + std::to_string(static_cast<int>(s.last_command())) + " unknown";
+  for (const msg::RefereeCommand c : {s.last_command(), s.set_piece()}) {
+    if (static_cast<int>(c) < 0 || c > msg::COMMAND_WELCOME) {
+      return "referee command " + std::to_string(static_cast<int>(c)) + " unknown";
+    }
   }
   if (!slotOrNone(s.command_target_team()) || !slotOrNone(s.set_piece_owner())) {
     return std::string("referee target team or set-piece owner not a team slot");

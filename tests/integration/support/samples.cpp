@@ -168,6 +168,7 @@ void fill(msg::RefereeState& m, SampleRng& rng) {
   m.score()[0] = static_cast<std::uint8_t>(rng.integer(1, 9));
   m.score()[1] = static_cast<std::uint8_t>(rng.integer(1, 9));
   m.set_piece_owner(1);
+  m.set_piece(msg::COMMAND_FREEKICK);
   m.command_counter(counter(rng));
   m.command_robot(static_cast<std::uint8_t>(rng.integer(1, 99)));
   m.connected(true);

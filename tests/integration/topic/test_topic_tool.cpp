@@ -177,6 +177,7 @@ TEST(TopicTool, EchoReceivesTheReliableTransientLocalRefereeState) {
   EXPECT_EQ(j.at("command_target_team"), 1);
   EXPECT_EQ(j.at("score"), nlohmann::json::array({2, 1}));
   EXPECT_EQ(j.at("set_piece_owner"), 1);
+  EXPECT_EQ(j.at("set_piece"), "COMMAND_KICKOFF");
   EXPECT_EQ(j.at("command_counter"), 7);
 }
 

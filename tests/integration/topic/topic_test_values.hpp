@@ -36,6 +36,7 @@ inline msg::RefereeState refereeSample() {
   m.command_target_team(1);
   m.score({2, 1});
   m.set_piece_owner(1);
+  m.set_piece(msg::COMMAND_KICKOFF);
   m.command_counter(7);
   return m;
 }

@@ -71,6 +71,7 @@ msg::RefereeState referee() {
   m.score()[0] = 2;
   m.score()[1] = 1;
   m.set_piece_owner(1);
+  m.set_piece(msg::COMMAND_KICKOFF);
   m.command_counter(17);
   return m;
 }
@@ -218,6 +219,9 @@ TEST_F(CommServerTest, RefereeStateIsRelayedUnchangedOrDroppedWhenBad) {
   bad.set_piece_owner(2);
   EXPECT_FALSE(server.onRefereeState(bad).message);
   bad = referee();
+  bad.set_piece(static_cast<msg::RefereeCommand>(200));
+  EXPECT_FALSE(server.onRefereeState(bad).message);
+  bad = referee();
   bad.command_target_team(msg::NO_TEAM);
   EXPECT_TRUE(server.onRefereeState(bad).message) << "NO_TEAM is a valid target";
   msg::RefereeState late = referee();
@@ -228,7 +232,7 @@ TEST_F(CommServerTest, RefereeStateIsRelayedUnchangedOrDroppedWhenBad) {
   bad = referee();
   bad.last_command(static_cast<msg::RefereeCommand>(msg::COMMAND_WELCOME + 1));
   EXPECT_FALSE(server.onRefereeState(bad).message);
-  EXPECT_EQ(counter(frame::kInvalidMessages), 3u);
+  EXPECT_EQ(counter(frame::kInvalidMessages), 4u);
 }
 
 TEST_F(CommServerTest, TeamTrafficIsCountedAndItsRateReportedPerSecond) {

@@ -55,9 +55,11 @@ TEST(GameState, KickoffSequenceOfAMatchStart) {
   k.apply(cmd(Command::Start), 30);
   EXPECT_EQ(k.state().last_command, Command::Start);
   EXPECT_EQ(k.state().set_piece_owner, 1);  // the taker of the restart stays known
+  EXPECT_EQ(k.state().set_piece, Command::Kickoff);  // and what it takes
   EXPECT_EQ(k.state().command_counter, 3u);
   k.apply(cmd(Command::Stop), 40);
   EXPECT_EQ(k.state().set_piece_owner, kNoTeam);
+  EXPECT_FALSE(k.state().set_piece.has_value());
 }
 
 TEST(GameState, StageTransitionsThroughAWholeGame) {

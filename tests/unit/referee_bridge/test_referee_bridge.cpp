@@ -213,6 +213,7 @@ TEST(RefereeState, EveryFieldAndTheCommandAndStageTables) {
   g.command_target_team = 1;
   g.score = {3, 4};
   g.set_piece_owner = 0;
+  g.set_piece = Command::Corner;
   g.command_counter = 77;
   g.command_robot = 9;
   g.connected = true;
@@ -225,6 +226,8 @@ TEST(RefereeState, EveryFieldAndTheCommandAndStageTables) {
   EXPECT_EQ(m.score()[0], 3);
   EXPECT_EQ(m.score()[1], 4);
   EXPECT_EQ(m.set_piece_owner(), 0);
+  EXPECT_EQ(m.set_piece(), msg::COMMAND_CORNER);
+  EXPECT_EQ(toRefereeState(GameState{}).set_piece(), msg::COMMAND_NONE);
   EXPECT_EQ(m.command_counter(), 77u);
   EXPECT_EQ(m.command_robot(), 9);
   EXPECT_TRUE(m.connected());

@@ -50,6 +50,25 @@ TEST(GameState, StartAfterAPreparedSetPieceLeavesItPendingUntilTaken) {
   EXPECT_EQ(g.state().piece, SetPiece::kNone);
 }
 
+TEST(GameState, AStartSeenWithoutItsPrepareLeavesTheBridgesSetPiecePending) {
+  // A tactics that (re)started during an opponent free kick sees only START.
+  msg::RefereeState start = referee(msg::COMMAND_START, msg::NO_TEAM, 7);
+  start.set_piece(msg::COMMAND_FREEKICK);
+  start.set_piece_owner(1);
+  GameStateMachine theirs(0), ours(1);
+  theirs.update(start);
+  ours.update(start);
+  EXPECT_EQ(theirs.state(), (PlayState{Phase::kPlaying, SetPiece::kFreeKick, false}));
+  EXPECT_EQ(ours.state(), (PlayState{Phase::kPlaying, SetPiece::kFreeKick, true}));
+  // No set piece pending (COMMAND_NONE), or a drop ball: plain play.
+  for (const msg::RefereeCommand pending : {msg::COMMAND_NONE, msg::COMMAND_DROP_BALL}) {
+    start.set_piece(pending);
+    GameStateMachine g(0);
+    g.update(start);
+    EXPECT_EQ(g.state(), (PlayState{Phase::kPlaying, SetPiece::kNone, false}));
+  }
+}
+
 TEST(GameState, DropBallPreparesAndStartPlaysWithoutPendingRestart) {
   GameStateMachine g(1);
   g.update(referee(msg::COMMAND_DROP_BALL, msg::NO_TEAM, 1));
