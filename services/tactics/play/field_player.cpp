@@ -284,14 +284,15 @@ BehaviourOutput Attacker::step(const Situation& s, const AttackContext& context,
 }
 
 Vec2 supporterPosition(const Side& side, const Vec2& ball, const std::optional<Vec2>& attacker) {
-  const double y_ref = attacker ? attacker->y() : ball.y();
-  const double away = y_ref >= 0.0 ? -1.0 : 1.0;
+  const double away = supportSide(attacker ? attacker->y() : ball.y());
   const double hx = side.field.length / 2.0 - 1.5;
   const double hy = side.field.width / 2.0 - 1.0;
   const double x = std::clamp(ball.x() + side.sign * kSupportAhead, -hx, hx);
   const double y = std::clamp(ball.y() + away * kSupportSide, -hy, hy);
   return {x, y};
 }
+
+double supportSide(double y_ref) { return y_ref > kSideDeadband ? -1.0 : 1.0; }
 
 Vec2 defenderPosition(const Side& side, const Vec2& ball, int index, int count) {
   const Vec2 goal = side.ownGoal();

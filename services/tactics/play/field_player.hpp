@@ -66,6 +66,7 @@ inline constexpr std::int64_t kKickCooldownNs = 1'000'000'000;
 inline constexpr std::int64_t kPassCommitNs = 3'000'000'000;
 inline constexpr double kSupportAhead = 3.0;     ///< [m]
 inline constexpr double kSupportSide = 3.0;      ///< [m]
+inline constexpr double kSideDeadband = 0.5;     ///< [m], see supportSide()
 inline constexpr double kDefendMin = 3.0;        ///< [m]
 inline constexpr double kDefendMax = 5.0;        ///< [m]
 
@@ -123,6 +124,13 @@ class Attacker {
 Vec2 approachDirection(const Side& side, const Vec2& ball);
 /// The supporter's pass position for a ball at `ball` with the attacker at `attacker`.
 Vec2 supporterPosition(const Side& side, const Vec2& ball, const std::optional<Vec2>& attacker);
+
+/// The side (−1 or +1 in y) a supporting robot takes, away from y_ref (the attacker's or the
+/// ball's y): −1 only above kSideDeadband. With the ball near the long axis (a kick-off) a plain
+/// sign flipped with every centimetre of estimate noise, and with it the supporter's place and
+/// the cheapest role assignment; team mates with slightly different estimates then disagreed on
+/// who takes the kick-off.
+double supportSide(double y_ref);
 /// Defender `index` of `count`'s position for a ball at `ball`.
 Vec2 defenderPosition(const Side& side, const Vec2& ball, int index, int count);
 

@@ -76,7 +76,9 @@ struct PlayParams {
   // Game states
   double set_piece_distance = 3.3;  ///< opponents' distance at a set piece (rule: 3 m)
   double drop_ball_distance = 1.2;  ///< everyone at a drop ball (rule: 1 m)
-  double set_piece_behind = 0.5;    ///< the taker waits this far behind the ball [m]
+  /// The taker waits this far behind the ball [m]. At 0.5 m (8 cm between bumper and ball) a
+  /// taker arriving 0.2 m past its spot pushed the ball before START in 1 of ~50 kick-offs.
+  double set_piece_behind = 0.7;
   std::int64_t restart_wait_ns = 7'000'000'000;  ///< opponent restart: wait at most this long
 
   // Team

@@ -82,7 +82,7 @@ Placement setPiecePlacement(const PlayParams& params, const Side& side, const Pl
       return out;
     }
     if (q.role == msg::ROLE_SUPPORTER) {
-      const double lateral = q.ball.y() > 0.0 ? -1.0 : 1.0;
+      const double lateral = supportSide(q.ball.y());
       out.position = kickoff ? Vec2(-side.sign * 1.0, lateral * kReceiveSide)
                              : side.clampInside(q.ball + Vec2(side.sign * kReceiveAhead,
                                                               lateral * kReceiveSide),

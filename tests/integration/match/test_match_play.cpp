@@ -238,6 +238,8 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
   std::optional<msg::SimTruth> last;
   std::map<std::string, double> team1_closest;  // over the last 3 s
   std::map<std::string, std::string> team1_where;  // where and when it was closest
+  std::optional<std::string> ball_moved;  // when the ball first left the spot, and who was nearest
+  std::string nearest_to_ball;
   const double t = follow(truth, 1e9, 300s, match, [&](const msg::SimTruth& s) {
     const double now = simSeconds(s);
     if (!called && now > 1.0) {
@@ -259,6 +261,21 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
       }
     }
     for (auto& [n, p] : probes) p->poll();
+    if (!ball_moved && std::hypot(s.ball_position().x(), s.ball_position().y()) > 0.1) {
+      const msg::RobotTruth* nearest = nullptr;
+      for (const auto& r : s.robots()) {
+        if (!nearest || ballDistance(s, r) < ballDistance(s, *nearest)) nearest = &r;
+      }
+      std::ostringstream what;
+      what << "the ball left the spot at " << now << " s (called at " << called_at << " s), ball at ("
+           << s.ball_position().x() << ", " << s.ball_position().y() << ")";
+      if (nearest) {
+        nearest_to_ball = name(*nearest);
+        what << ", nearest " << nearest_to_ball << " at (" << nearest->pose().x() << ", "
+             << nearest->pose().y() << ", " << nearest->pose().theta() << ")";
+      }
+      ball_moved = what.str();
+    }
     last = s;
     return now < called_at + 12.0;
   });
@@ -267,7 +284,8 @@ TEST(MatchPlay, KickOffForTeam0PositionsItsRobotsAndKeepsTeam1ThreeMetresAway) {
   // The ball waits on the centre spot: not in play before START (a ball that moved 0.5 m is in
   // play, as tactics counts a restart taken).
   EXPECT_LT(std::hypot(last->ball_position().x(), last->ball_position().y()), 0.5)
-      << "the ball was played before START";
+      << "the ball was played before START: " << ball_moved.value_or("?") << "\n"
+      << (probes.count(nearest_to_ball) ? probes.at(nearest_to_ball)->describe() : "");
   double kicker = 1e9;
   std::ostringstream team0;
   for (const auto& r : last->robots()) {

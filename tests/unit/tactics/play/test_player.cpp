@@ -160,7 +160,7 @@ TEST(Player, OwnKickOffTheTakerGoesBehindTheBallThenToIt) {
   }
   ASSERT_NE(taker, nullptr);
   const core::Pose2 waiting = taker->robot.pose();
-  EXPECT_NEAR(waiting.position().norm(), 0.5, 0.1);
+  EXPECT_NEAR(waiting.position().norm(), t.members[0]->player.params().set_piece_behind, 0.1);
   EXPECT_GT(waiting.x, 0.3);
   EXPECT_NEAR(core::angleDiff(waiting.theta, std::numbers::pi), 0.0, 0.15);
   for (auto& m : t.members) EXPECT_GE(m->robot.pose().x, 0.0) << m->id;  // own half

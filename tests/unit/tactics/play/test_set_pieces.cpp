@@ -7,6 +7,7 @@
 #include <random>
 
 #include "play_fixtures.hpp"
+#include "tactics/play/field_player.hpp"
 #include "tactics/play/set_pieces.hpp"
 
 namespace omni::tactics::play {
@@ -75,6 +76,29 @@ TEST(SetPieces, OwnKickOffTakerWaitsBehindTheBallEveryoneElseInTheOwnHalf) {
       EXPECT_GE((pl.position - q.ball).norm(), 1.0) << role;
     }
   }
+}
+
+// A ball estimate a few centimetres either side of the long axis (a kick-off) must not move the
+// supporter to the other side of the field: the role assignment follows its place.
+TEST(SetPieces, TheSupportersSideDoesNotFlipWithBallNoiseNearTheLongAxis) {
+  const PlayParams p = testing::params(0, 2);
+  const Side side = Side::ofTeam(0);
+  PlacementQuery q;
+  q.piece = SetPiece::kKickOff;
+  q.ours = true;
+  q.role = msg::ROLE_SUPPORTER;
+  q.ball = Vec2(0.01, -0.04);
+  const Vec2 below = setPiecePlacement(p, side, q).position;
+  q.ball = Vec2(-0.02, 0.04);
+  const Vec2 above = setPiecePlacement(p, side, q).position;
+  EXPECT_NEAR((above - below).norm(), 0.0, 0.1);
+  EXPECT_NEAR((supporterPosition(side, Vec2(1.0, 0.04), std::nullopt) -
+               supporterPosition(side, Vec2(1.0, -0.04), std::nullopt)).norm(), 0.08, 1e-9);
+  // Well off the axis it still goes to the far side.
+  EXPECT_GT(supporterPosition(side, Vec2(1.0, -2.0), std::nullopt).y(), 0.0);
+  EXPECT_LT(supporterPosition(side, Vec2(1.0, 2.0), std::nullopt).y(), 0.0);
+  EXPECT_EQ(supportSide(0.49), 1.0);
+  EXPECT_EQ(supportSide(0.51), -1.0);
 }
 
 TEST(SetPieces, DropBallKeepsTheDropDistanceAttackerOnTheOwnSide) {
