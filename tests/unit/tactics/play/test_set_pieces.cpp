@@ -18,6 +18,15 @@ constexpr msg::Role kRoles[] = {msg::ROLE_GOALKEEPER, msg::ROLE_ATTACKER, msg::R
 
 bool insideField(const Vec2& p) { return std::abs(p.x()) <= 9.0 && std::abs(p.y()) <= 6.0; }
 
+PlacementQuery query(SetPiece piece, bool ours, msg::Role role, const Vec2& ball) {
+  PlacementQuery q;
+  q.piece = piece;
+  q.ours = ours;
+  q.role = role;
+  q.ball = ball;
+  return q;
+}
+
 TEST(SetPieces, OpponentSetPiecesKeepEveryFieldPlayerBeyondThreeMetres) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> x(-8.8, 8.8), y(-5.8, 5.8);
@@ -60,11 +69,7 @@ TEST(SetPieces, OwnKickOffTakerWaitsBehindTheBallEveryoneElseInTheOwnHalf) {
   for (int team = 0; team < 2; ++team) {
     const PlayParams p = testing::params(team, 2);
     const Side side = Side::ofTeam(team);
-    PlacementQuery q;
-    q.piece = SetPiece::kKickOff;
-    q.ours = true;
-    q.ball = Vec2::Zero();
-    q.role = msg::ROLE_ATTACKER;
+    PlacementQuery q = query(SetPiece::kKickOff, true, msg::ROLE_ATTACKER, Vec2::Zero());
     const Placement taker = setPiecePlacement(p, side, q);
     EXPECT_NEAR((taker.position - q.ball).norm(), p.set_piece_behind, 1e-9);
     EXPECT_LT(side.sign * taker.position.x(), 0.0);  // behind: on the own side
@@ -83,11 +88,7 @@ TEST(SetPieces, OwnKickOffTakerWaitsBehindTheBallEveryoneElseInTheOwnHalf) {
 TEST(SetPieces, TheSupportersSideDoesNotFlipWithBallNoiseNearTheLongAxis) {
   const PlayParams p = testing::params(0, 2);
   const Side side = Side::ofTeam(0);
-  PlacementQuery q;
-  q.piece = SetPiece::kKickOff;
-  q.ours = true;
-  q.role = msg::ROLE_SUPPORTER;
-  q.ball = Vec2(0.01, -0.04);
+  PlacementQuery q = query(SetPiece::kKickOff, true, msg::ROLE_SUPPORTER, Vec2(0.01, -0.04));
   const Vec2 below = setPiecePlacement(p, side, q).position;
   q.ball = Vec2(-0.02, 0.04);
   const Vec2 above = setPiecePlacement(p, side, q).position;
@@ -119,11 +120,7 @@ TEST(SetPieces, DropBallKeepsTheDropDistanceAttackerOnTheOwnSide) {
 TEST(SetPieces, ARobotInsideTheCircleLeavesItTheShortestWay) {
   const PlayParams p = testing::params(0, 2);
   const Side side = Side::ofTeam(0);
-  PlacementQuery q;
-  q.piece = SetPiece::kGoalKick;
-  q.ours = false;
-  q.ball = {7.5, 2.0};
-  q.role = msg::ROLE_ATTACKER;
+  PlacementQuery q = query(SetPiece::kGoalKick, false, msg::ROLE_ATTACKER, {7.5, 2.0});
   q.robot = Vec2(7.0, 2.5);  // right next to the ball, on the field side
   const Placement pl = setPiecePlacement(p, side, q);
   const Vec2 out = pl.position - q.ball;
