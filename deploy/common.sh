@@ -25,3 +25,20 @@ omni_build() {
   for t in "$@"; do targets+=(--target "$t"); done
   cmake --build "$OMNI_BUILD" -j"$OMNI_JOBS" "${targets[@]}"
 }
+
+# Prints lines FIRST..LAST of the calling script's header comment (its usage) without the "# ".
+omni_usage() {
+  sed -n "$1,$2p" "$0" | sed 's/^# \{0,1\}//'
+}
+
+# omni_help_if_asked FIRST LAST ARGS...: omni_usage FIRST LAST and exit 0 if -h or --help is
+# among ARGS.
+omni_help_if_asked() {
+  local first=$1 last=$2
+  shift 2
+  for arg in "$@"; do
+    case "$arg" in
+      -h|--help) omni_usage "$first" "$last"; exit 0 ;;
+    esac
+  done
+}

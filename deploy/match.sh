@@ -9,11 +9,7 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-for arg in "$@"; do
-  case "$arg" in
-    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  esac
-done
+omni_help_if_asked 2 8 "$@"
 omni_setup >&2
 mapfile -t robot_processes < <(grep -E '^[a-z_]+$' "$OMNI_ROOT/deploy/robot_processes")
 omni_build omni-match field_sim arbiter omni-refbox referee_bridge "${robot_processes[@]}" >&2

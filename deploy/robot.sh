@@ -7,7 +7,7 @@
 set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-usage() { sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { omni_usage 2 6; }
 team=0; id=1; sim=0; config="$OMNI_ROOT/deploy/config/robot.yaml"; log_dir=""; extra=()
 while [ $# -gt 0 ]; do
   case "$1" in

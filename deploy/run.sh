@@ -7,9 +7,5 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-for arg in "$@"; do
-  case "$arg" in
-    -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  esac
-done
+omni_help_if_asked 2 6 "$@"
 exec bash "$OMNI_ROOT/deploy/match.sh" --size 3v3 --minutes 2 "$@"

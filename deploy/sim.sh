@@ -10,7 +10,7 @@ while [ $# -gt 0 ]; do
     --robots) robots=$2; shift 2 ;;
     --field) field=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
-    -h|--help) sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) omni_usage 2 3; exit 0 ;;
     --) shift; extra=("$@"); break ;;
     *) echo "sim.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
