@@ -26,6 +26,8 @@ class RobotProbe {
   void poll();
   /// One paragraph: drive commands, referee state, each process's cycles and counters.
   std::string describe();
+  /// The latest referee/state on the robot domain (as of the last poll()).
+  const std::optional<msg::RefereeState>& referee() const { return referee_; }
 
  private:
   using HealthReader = dds::Reader<msg::Health, msg::HealthPubSubType>;

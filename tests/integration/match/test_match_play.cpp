@@ -397,8 +397,6 @@ TEST(MatchPlay, ARobotStackStartedLateLearnsTheCurrentGameState) {
 
   test::RobotProbe probe(late.team, late.robot, slot.offset());
   match.startRobot(late);
-  dds::Participant robot(dds::robotDomain(late.team, late.robot, slot.offset()));
-  StateReader robot_state(robot, dds::TopicId::RefereeState);
   std::optional<msg::RefereeState> learned;
   double first_x = 0.0, first_y = 0.0, moved = 0.0, to_ball = 1e9;
   std::optional<double> first_seen;
@@ -406,7 +404,7 @@ TEST(MatchPlay, ARobotStackStartedLateLearnsTheCurrentGameState) {
   t = follow(truth, 1e9, 300s, match, [&](const msg::SimTruth& s) {
     const double now = simSeconds(s);
     probe.poll();
-    for (const auto& st : robot_state.takeAll()) learned = st;
+    learned = probe.referee();
     for (const auto& r : s.robots()) {
       if (r.team() != late.team || r.robot() != late.robot) continue;
       if (!first_seen) {
